@@ -1,0 +1,41 @@
+"""auglab: a laboratory for autonomous underwater gliders.
+
+The public API (see README.md):
+
+* ``load_glider`` - validated glider parameters from a shipped name or a YAML file
+* ``steady_glide``, ``admissible_glide_angles``, ``steady_spiral`` - equilibria
+* ``simulate`` - integrate the 6-DOF Graver (2005) model
+* ``initial_state``, ``glide_state``, ``spiral_state`` - model states
+"""
+__version__ = "0.1.0"
+
+_API = {
+    "load_glider": "auglab.glider",
+    "Glider": "auglab.glider",
+    "shipped_gliders": "auglab.glider",
+    "steady_glide": "auglab.equilibria",
+    "admissible_glide_angles": "auglab.equilibria",
+    "steady_spiral": "auglab.equilibria",
+    "glide_state": "auglab.equilibria",
+    "spiral_state": "auglab.equilibria",
+    "SteadyGlide": "auglab.equilibria",
+    "SteadySpiral": "auglab.equilibria",
+    "simulate": "auglab.simulation",
+    "initial_state": "auglab.simulation",
+    "Plant": "auglab.simulation",
+    "LinearEvent": "auglab.simulation",
+    "ConfigError": "auglab.errors",
+    "InadmissibleGlideError": "auglab.errors",
+    "UnknownGliderError": "auglab.errors",
+    "SimulationError": "auglab.errors",
+}
+
+__all__ = sorted(_API) + ["__version__"]
+
+
+def __getattr__(name):  # lazy imports keep ``import auglab`` and the CLI fast
+    mod = _API.get(name)
+    if mod is None:
+        raise AttributeError(f"module 'auglab' has no attribute {name!r}")
+    import importlib
+    return getattr(importlib.import_module(mod), name)

@@ -1,0 +1,25 @@
+"""Errors that name the field, the value and what is allowed."""
+
+
+class AuglabError(ValueError):
+    """Base class of auglab's input errors."""
+
+
+class ConfigError(AuglabError):
+    """A configuration value is missing, of the wrong type or out of range."""
+
+    def __init__(self, field, value, allowed):
+        self.field, self.value, self.allowed = field, value, allowed
+        super().__init__(f"{field} = {value!r}: {allowed}")
+
+
+class UnknownGliderError(ConfigError):
+    """A glider name that is neither shipped nor a YAML file."""
+
+
+class InadmissibleGlideError(ConfigError):
+    """A steady glide that the glider cannot fly (angle, speed or actuator range)."""
+
+
+class SimulationError(AuglabError):
+    """The state became non-finite or left its bounds during a simulation."""

@@ -1,0 +1,260 @@
+"""The glider parameter type, its validation and ``load_glider``.
+
+A glider is a frozen dataclass tree read from YAML (``conf/glider/*.yaml``)
+without Hydra.  Every number about a glider lives in its YAML file; this
+module only checks them.  All quantities SI; angles in configs in degrees
+(``_deg`` in the name).
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping
+
+from auglab.errors import ConfigError, UnknownGliderError
+
+
+def config_dir() -> Path:
+    """The directory holding the shipped configs (``conf/`` of the source tree,
+    or ``auglab/conf`` inside an installed wheel)."""
+    here = Path(__file__).resolve().parent
+    for cand in (here / "conf", here.parent / "conf"):
+        if (cand / "glider").is_dir():
+            return cand
+    raise FileNotFoundError(f"auglab configs not found beside {here}")
+
+
+@dataclass(frozen=True)
+class Hydrodynamics:
+    K_L0: float
+    K_L: float
+    K_beta: float
+    K_D0: float
+    K_D: float
+    K_M0: float
+    K_M: float
+    K_MY: float
+    K_MR: float
+    K_q1: float
+    K_q2: float
+    K_q3: float
+
+
+@dataclass(frozen=True)
+class Rudder:
+    K_D_delta: float
+    K_SF_delta: float
+    K_MY_delta: float
+
+
+@dataclass(frozen=True)
+class Actuators:
+    rp1_range: tuple[float, float]
+    rp2_range: tuple[float, float]
+    rp_accel_max: float
+    rp_speed_max: float
+    mb_range: tuple[float, float]
+    pump_rate: float
+    rudder_max_deg: float
+    rudder_rate_deg_s: float
+
+
+@dataclass(frozen=True)
+class Glider:
+    """Validated glider parameters (Graver 2005 model; SI units).
+
+    ``m_f`` are the added masses, ``J`` the total inertia J_h + J_f (both
+    principal), ``r_p`` the moving mass's rest position (``r_p[2]`` is its fixed
+    vertical offset r_p3), ``r_b``/``r_w`` the ballast and offset-mass positions.
+    """
+    name: str
+    description: str
+    length: float
+    radius: float
+    m_h: float
+    m_b: float
+    m_bar: float
+    m_w: float
+    m: float
+    m_f: tuple[float, float, float]
+    J: tuple[float, float, float]
+    r_p: tuple[float, float, float]
+    r_b: tuple[float, float, float]
+    r_w: tuple[float, float, float]
+    hydro: Hydrodynamics
+    rudder: Rudder
+    actuators: Actuators
+    g: float = 9.81
+    depth_rating: float = math.inf
+    provenance: Mapping[str, str] = field(default_factory=dict, compare=False)
+    source: str = field(default="", compare=False)
+
+    @property
+    def M(self) -> tuple[float, float, float]:
+        """Diagonal of M = m_h I + M_f [kg]."""
+        return tuple(self.m_h + mf for mf in self.m_f)
+
+    @property
+    def m_t(self) -> float:
+        """Total mass m_h + m_b + m_w + m_bar at the nominal ballast [kg]."""
+        return self.m_h + self.m_b + self.m_w + self.m_bar
+
+    def replace(self, **changes) -> "Glider":
+        """A copy with some top-level fields changed (validated again)."""
+        return validate(dataclasses.replace(self, **changes))
+
+    def to_dict(self) -> dict:
+        """The nested mapping that ``glider_from_dict`` reads (YAML layout)."""
+        a = self.actuators
+        return {
+            "name": self.name, "description": self.description,
+            "depth_rating": self.depth_rating,
+            "geometry": {"length": self.length, "radius": self.radius},
+            "mass": {"m_h": self.m_h, "m_b": self.m_b, "m_bar": self.m_bar, "m_w": self.m_w,
+                     "m": self.m, "m_f": list(self.m_f), "J": list(self.J)},
+            "positions": {"r_p": list(self.r_p), "r_b": list(self.r_b), "r_w": list(self.r_w)},
+            "hydrodynamics": dataclasses.asdict(self.hydro),
+            "rudder": dataclasses.asdict(self.rudder),
+            "actuators": {**dataclasses.asdict(a), "rp1_range": list(a.rp1_range),
+                          "rp2_range": list(a.rp2_range), "mb_range": list(a.mb_range)},
+            "g": self.g, "provenance": dict(self.provenance),
+        }
+
+
+# --------------------------------------------------------------------------- reading
+def _get(d: Mapping, path: str, where: str):
+    cur: Any = d
+    for part in path.split("."):
+        if not isinstance(cur, Mapping) or part not in cur:
+            raise ConfigError(f"{where}.{path}", None, "missing; this field is required")
+        cur = cur[part]
+    return cur
+
+
+def _number(d, path, where, *, lo=-math.inf, hi=math.inf, lo_open=False, unit="",
+            allow_inf=False):
+    val = _get(d, path, where)
+    name = f"{where}.{path}"
+    if isinstance(val, bool) or not isinstance(val, (int, float)):
+        raise ConfigError(name, val, f"must be a number{(' [' + unit + ']') if unit else ''}")
+    val = float(val)
+    if math.isnan(val) or (math.isinf(val) and not allow_inf):
+        raise ConfigError(name, val, "must be a finite number")
+    bad = val < lo or val > hi or (lo_open and val == lo)
+    if bad:
+        lo_s = "(" if lo_open else "["
+        raise ConfigError(name, val, f"must lie in {lo_s}{lo:g}, {hi:g}]{(' ' + unit) if unit else ''}")
+    return val
+
+
+def _vector(d, path, where, n, *, lo=-math.inf, lo_open=False, unit=""):
+    val = _get(d, path, where)
+    name = f"{where}.{path}"
+    if isinstance(val, (str, bytes)) or not hasattr(val, "__len__") or len(val) != n:
+        raise ConfigError(name, val, f"must be a list of {n} numbers{(' [' + unit + ']') if unit else ''}")
+    out = []
+    for i, x in enumerate(val):
+        out.append(_number({"_": x}, "_", f"{name}[{i}]", lo=lo, lo_open=lo_open, unit=unit))
+    return tuple(out)
+
+
+def _range(d, path, where, unit=""):
+    lo, hi = _vector(d, path, where, 2, unit=unit)
+    if not lo < hi:
+        raise ConfigError(f"{where}.{path}", [lo, hi], "must be [min, max] with min < max")
+    return lo, hi
+
+
+def glider_from_dict(d: Mapping, where: str = "glider", source: str = "") -> Glider:
+    """Build and validate a Glider from the nested mapping of a glider YAML file."""
+    if not isinstance(d, Mapping):
+        raise ConfigError(where, d, "must be a mapping (the contents of a glider YAML file)")
+    name = d.get("name", "custom")
+    if not isinstance(name, str):
+        raise ConfigError(f"{where}.name", name, "must be a string")
+    pos = dict(lo=0.0, lo_open=True)
+    hydro = Hydrodynamics(**{k: _number(d, f"hydrodynamics.{k}", where)
+                             for k in Hydrodynamics.__dataclass_fields__})
+    rudder = Rudder(**{k: _number(d, f"rudder.{k}", where) for k in Rudder.__dataclass_fields__})
+    act = Actuators(
+        rp1_range=_range(d, "actuators.rp1_range", where, "m"),
+        rp2_range=_range(d, "actuators.rp2_range", where, "m"),
+        rp_accel_max=_number(d, "actuators.rp_accel_max", where, unit="m/s^2", **pos),
+        rp_speed_max=_number(d, "actuators.rp_speed_max", where, unit="m/s", **pos),
+        mb_range=_range(d, "actuators.mb_range", where, "kg"),
+        pump_rate=_number(d, "actuators.pump_rate", where, unit="kg/s", **pos),
+        rudder_max_deg=_number(d, "actuators.rudder_max_deg", where, lo=0.0, hi=90.0, unit="deg"),
+        rudder_rate_deg_s=_number(d, "actuators.rudder_rate_deg_s", where, unit="deg/s", **pos),
+    )
+    if act.mb_range[0] < 0:
+        raise ConfigError(f"{where}.actuators.mb_range", list(act.mb_range),
+                          "ballast mass cannot be negative: min must be >= 0 kg")
+    depth = d.get("depth_rating", math.inf)
+    g = Glider(
+        name=name,
+        description=str(d.get("description", "")),
+        length=_number(d, "geometry.length", where, unit="m", **pos),
+        radius=_number(d, "geometry.radius", where, unit="m", **pos),
+        m_h=_number(d, "mass.m_h", where, unit="kg", **pos),
+        m_b=_number(d, "mass.m_b", where, lo=0.0, unit="kg"),
+        m_bar=_number(d, "mass.m_bar", where, unit="kg", **pos),
+        m_w=_number(d, "mass.m_w", where, lo=0.0, unit="kg"),
+        m=_number(d, "mass.m", where, unit="kg", **pos),
+        m_f=_vector(d, "mass.m_f", where, 3, lo=0.0, unit="kg"),
+        J=_vector(d, "mass.J", where, 3, unit="kg m^2", **pos),
+        r_p=_vector(d, "positions.r_p", where, 3, unit="m"),
+        r_b=_vector(d, "positions.r_b", where, 3, unit="m"),
+        r_w=_vector(d, "positions.r_w", where, 3, unit="m"),
+        hydro=hydro, rudder=rudder, actuators=act,
+        g=_number(d, "g", where, unit="m/s^2", lo=0.0, lo_open=True),
+        depth_rating=_number({"_": depth}, "_", f"{where}.depth_rating", unit="m",
+                             lo=0.0, lo_open=True, allow_inf=True),
+        provenance=dict(d.get("provenance") or {}),
+        source=source,
+    )
+    return validate(g, where)
+
+
+def validate(g: Glider, where: str = "glider") -> Glider:
+    """Cross-field physical checks; returns the glider unchanged."""
+    if not g.m_b >= g.actuators.mb_range[0] - 1e-12 or not g.m_b <= g.actuators.mb_range[1] + 1e-12:
+        raise ConfigError(f"{where}.mass.m_b", g.m_b,
+                          f"nominal ballast must lie in actuators.mb_range {list(g.actuators.mb_range)} kg")
+    if g.hydro.K_L <= 0:
+        raise ConfigError(f"{where}.hydrodynamics.K_L", g.hydro.K_L, "must be > 0 (lift slope)")
+    if g.hydro.K_D0 <= 0 or g.hydro.K_D < 0:
+        raise ConfigError(f"{where}.hydrodynamics.K_D0", g.hydro.K_D0,
+                          "drag coefficients must be K_D0 > 0 and K_D >= 0")
+    return g
+
+
+def shipped_gliders() -> list[str]:
+    """Names of the gliders shipped in ``conf/glider``."""
+    return sorted(p.stem for p in (config_dir() / "glider").glob("*.yaml"))
+
+
+def load_glider(name_or_path: str | os.PathLike | Mapping | Glider) -> Glider:
+    """Load a validated glider: a shipped name (``"slocum"``), a YAML path, or a mapping.
+
+    Raises ``UnknownGliderError`` naming the shipped gliders when the name is
+    neither, and ``ConfigError`` naming the field for any invalid value.
+    """
+    import yaml
+
+    if isinstance(name_or_path, Glider):
+        return name_or_path
+    if isinstance(name_or_path, Mapping):
+        return glider_from_dict(name_or_path)
+    s = str(name_or_path)
+    path = Path(s)
+    if not (path.suffix in (".yaml", ".yml") and path.is_file()):
+        path = config_dir() / "glider" / f"{s}.yaml"
+        if not path.is_file():
+            raise UnknownGliderError("glider", s, f"unknown glider; shipped: {shipped_gliders()} "
+                                     "or a path to a glider YAML file")
+    with open(path) as fh:
+        data = yaml.safe_load(fh)
+    return glider_from_dict(data, where=f"glider[{path.stem}]", source=str(path))

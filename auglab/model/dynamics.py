@@ -1,0 +1,303 @@
+"""The 6-DOF glider equations of motion with the control transformation.
+
+This is the seed's "Equations of Motion" (eq. 3.1, the generalised force
+F_bar and torque T_bar) and "Control Transformation" (eqs. 3.4-3.8), i.e.
+Graver (2005), Underwater Gliders: Dynamics, Control and Design, ch. 2, with
+
+* M = m_h I + M_f and J = J_h + J_f (hull plus added mass / inertia);
+* every internal point mass i in {p (moving mass m_bar), b (ballast m_b),
+  w (static offset mass m_w)} carried by its own momentum
+  P_i = m_i (v + Omega x r_i + r_i_dot);
+* controls given as accelerations w_i = r_i'' of the point masses relative to
+  the hull; the forces u_i on them follow from the block system
+  F u = w - Z,  F_ij = M^-1 - hat(r_i) J^-1 hat(r_j) + delta_ij I / m_i.
+  A point mass of zero (e.g. m_w = 0 in the seed) is left out of the block
+  system (it has no momentum and its motion is pure kinematics).
+
+Variable ballast (Graver's assumption, stated): water pumped in or out carries
+no momentum relative to the glider at r_b, so it exerts no thrust; the
+equations hold with the instantaneous m_b.
+
+All functions are compiled with numba; vectors are 3-tuples.
+"""
+from auglab.model import layout as L
+from auglab.model._jit import njit
+from auglab.model.frames import (add, cross, dot, gravity_direction_body, hadamard,
+                                 hadamard_inv, matvec, quaternion_rate,
+                                 rotation_from_quaternion, scale, sub)
+from auglab.model.hydrodynamics import hydrodynamic_force, hydrodynamic_moment
+
+QUATERNION_GAIN = 1.0  # [1/s] pull of |q| back to one; has no effect on R(q)
+
+
+@njit
+def vec3(x, i):
+    return (x[i], x[i + 1], x[i + 2])
+
+
+@njit
+def point_mass_momentum(m_i, v, om, r_i, r_i_dot):
+    """P_i = m_i (v + Omega x r_i + r_i_dot)   (Graver 2005, eq. 2.x; seed eq. 3.1 rows r_i')."""
+    return scale(m_i, add(add(v, cross(om, r_i)), r_i_dot))
+
+
+@njit
+def net_buoyancy_force(m0, g, k_body):
+    """Restoring force m_0 g R^T k, with m_0 = m_t - m   (seed eqs. 2.11-2.12)."""
+    return scale(m0 * g, k_body)
+
+
+@njit
+def gravity_moment_of_point_mass(m_i, r_i, g, k_body):
+    """m_i hat(r_i) g R^T k: the moment of a point mass's weight about the CoB (seed eq. 2.19)."""
+    return scale(m_i * g, cross(r_i, k_body))
+
+
+@njit
+def kirchhoff_force(Mdiag, v, om, P_sum):
+    """(M v + sum_i P_i) x Omega   (first term of F_bar, seed eq. 3.3)."""
+    return cross(add(hadamard(Mdiag, v), P_sum), om)
+
+
+@njit
+def kirchhoff_torque(Jdiag, Mdiag, v, om, rP_sum):
+    """(J Omega + sum_i hat(r_i) P_i) x Omega + M v x v   (seed eq. 3.2, first terms)."""
+    return add(cross(add(hadamard(Jdiag, om), rP_sum), om), cross(hadamard(Mdiag, v), v))
+
+
+@njit
+def point_mass_transport_torque(om, r_i, P_i):
+    """(Omega x r_i) x P_i   (seed eq. 3.2)."""
+    return cross(cross(om, r_i), P_i)
+
+
+@njit
+def _solve_inplace(a, n):
+    """Solve a[:n, :n] y = a[:n, n] by Gaussian elimination with partial pivoting.
+
+    The solution overwrites a[:n, n].  Exact zeros stay exact zeros, so a
+    symmetric (planar) state gives an exactly planar solution.
+    """
+    for k in range(n):
+        piv = k
+        big = abs(a[k, k])
+        for i in range(k + 1, n):
+            if abs(a[i, k]) > big:
+                big = abs(a[i, k])
+                piv = i
+        if piv != k:
+            for j in range(k, n + 1):
+                tmp = a[k, j]
+                a[k, j] = a[piv, j]
+                a[piv, j] = tmp
+        for i in range(k + 1, n):
+            f = a[i, k] / a[k, k]
+            if f != 0.0:
+                for j in range(k, n + 1):
+                    a[i, j] -= f * a[k, j]
+    for i in range(n - 1, -1, -1):
+        s = a[i, n]
+        for j in range(i + 1, n):
+            s -= a[i, j] * a[j, n]
+        a[i, n] = s / a[i, i]
+
+
+@njit
+def _hat_Jinv_hat(r_i, Jdiag, r_j, row, col):
+    """Entry (row, col) of hat(r_i) J^-1 hat(r_j)."""
+    # hat(r)[a, b] = -eps_abc r_c
+    s = 0.0
+    for k in range(3):
+        hik = _hat_entry(r_i, row, k)
+        if hik != 0.0:
+            hkj = _hat_entry(r_j, k, col)
+            if hkj != 0.0:
+                s += hik * hkj / Jdiag[k]
+    return s
+
+
+@njit
+def _hat_entry(r, a, b):
+    if a == b:
+        return 0.0
+    if a == 0:
+        return -r[2] if b == 1 else r[1]
+    if a == 1:
+        return r[2] if b == 0 else -r[0]
+    return -r[1] if b == 0 else r[0]
+
+
+@njit
+def control_transformation(Mdiag, Jdiag, masses, rs, rdots, ws, om, a0, al0, thr, work):
+    """Forces u_i on the point masses that give them the accelerations w_i.
+
+    Solves the whole block system F u = w - Z (H = F^-1 of the full block
+    matrix, not of its blocks) with
+    F_ij = M^-1 - hat(r_i) J^-1 hat(r_j) + delta_ij I / m_i   (seed eq. 3.5) and
+    Z_i = -M^-1 F0 - Omega x r_i_dot - (J^-1 T0) x r_i        (seed eqs. 3.6-3.8),
+    where a0 = M^-1 F0 and al0 = J^-1 T0 are the drift accelerations without
+    internal forces.  A mass not above ``thr`` is left out: its rows and
+    columns are replaced by the identity and its force is zero.
+    The forces are returned in ``work[0:9, 9]``.
+    """
+    for bi in range(3):
+        active_i = masses[bi] > thr
+        r_i = rs[bi]
+        Z = (0.0, 0.0, 0.0)
+        if active_i:
+            Z = sub(scale(-1.0, add(a0, cross(om, rdots[bi]))), cross(al0, r_i))
+        for a in range(3):
+            work[3 * bi + a, 9] = (ws[bi][a] - Z[a]) if active_i else 0.0
+        for bj in range(3):
+            active_j = masses[bj] > thr
+            r_j = rs[bj]
+            for a in range(3):
+                for c in range(3):
+                    if active_i and active_j:
+                        val = -_hat_Jinv_hat(r_i, Jdiag, r_j, a, c)
+                        if a == c:
+                            val += 1.0 / Mdiag[a]
+                            if bi == bj:
+                                val += 1.0 / masses[bi]
+                    else:
+                        val = 1.0 if (bi == bj and a == c) else 0.0
+                    work[3 * bi + a, 3 * bj + c] = val
+    _solve_inplace(work, 9)
+
+
+@njit
+def rhs(t, x, u, p, dx, work):
+    """Right-hand side dx = f(t, x, u; p) of the glider model (seed eq. 3.1).
+
+    Parameters
+    ----------
+    t : float, time [s] (the model is autonomous; kept for solver interfaces)
+    x : (NX,) state, see ``auglab.model.layout``
+    u : (NU,) inputs: internal-mass accelerations, ballast rate, rudder rate
+    p : (NP,) parameters from ``auglab.model.params.pack``
+    dx : (NX,) output
+    work : (9, 10) scratch space for the control transformation
+
+    The function has no other side effect and allocates nothing.
+    """
+    g = p[L.P_G]
+    Mdiag = (p[L.P_MDIAG], p[L.P_MDIAG + 1], p[L.P_MDIAG + 2])
+    Jdiag = (p[L.P_JDIAG], p[L.P_JDIAG + 1], p[L.P_JDIAG + 2])
+
+    R = rotation_from_quaternion(x[0], x[1], x[2], x[3])
+    k_body = gravity_direction_body(R)
+    b_dot = matvec(R, vec3(x, L.IV))
+    om = vec3(x, L.IOM)
+    v = vec3(x, L.IV)
+    rp, rpd = vec3(x, L.IRP), vec3(x, L.IRPD)
+    rb, rbd = vec3(x, L.IRB), vec3(x, L.IRBD)
+    rw, rwd = vec3(x, L.IRW), vec3(x, L.IRWD)
+    mbar, mb, mw = p[L.P_MBAR], x[L.MB], p[L.P_MW]
+    delta = x[L.DELTA]
+
+    # --- momenta of the point masses ---------------------------------------
+    Pp = point_mass_momentum(mbar, v, om, rp, rpd)
+    Pb = point_mass_momentum(mb, v, om, rb, rbd)
+    Pw = point_mass_momentum(mw, v, om, rw, rwd)
+
+    # --- external forces and moments ----------------------------------------
+    m0 = p[L.P_MH] + mbar + mb + mw - p[L.P_M]
+    F_ext = (0.0, 0.0, 0.0)
+    T_ext = (0.0, 0.0, 0.0)
+    if p[L.P_HYDRO] != 0.0:
+        F_ext = hydrodynamic_force(p, v, delta)
+        T_ext = hydrodynamic_moment(p, v, om, delta)
+
+    # --- drift parts of F_bar and T_bar (everything but the internal forces) --
+    F0 = add(add(kirchhoff_force(Mdiag, v, om, add(add(Pp, Pb), Pw)),
+                 net_buoyancy_force(m0, g, k_body)), F_ext)
+    rP = add(add(cross(rp, Pp), cross(rb, Pb)), cross(rw, Pw))
+    T0 = kirchhoff_torque(Jdiag, Mdiag, v, om, rP)
+    T0 = add(T0, add(add(point_mass_transport_torque(om, rp, Pp),
+                         point_mass_transport_torque(om, rb, Pb)),
+                     point_mass_transport_torque(om, rw, Pw)))
+    T0 = add(T0, add(add(gravity_moment_of_point_mass(mbar, rp, g, k_body),
+                         gravity_moment_of_point_mass(mb, rb, g, k_body)),
+                     gravity_moment_of_point_mass(mw, rw, g, k_body)))
+    T0 = add(T0, T_ext)
+    a0 = hadamard_inv(Mdiag, F0)
+    al0 = hadamard_inv(Jdiag, T0)
+
+    # --- control transformation over the active point masses ----------------
+    wp = (u[0], u[1], u[2])
+    wb = (u[3], u[4], u[5])
+    ww = (u[6], u[7], u[8])
+    control_transformation(Mdiag, Jdiag, (mbar, mb, mw), (rp, rb, rw), (rpd, rbd, rwd),
+                           (wp, wb, ww), om, a0, al0, p[L.P_MB_MIN_ACTIVE], work)
+    up = (work[0, 9], work[1, 9], work[2, 9])
+    ub = (work[3, 9], work[4, 9], work[5, 9])
+    uw = (work[6, 9], work[7, 9], work[8, 9])
+    u_sum = add(add(up, ub), uw)
+    ru_sum = add(add(cross(rp, up), cross(rb, ub)), cross(rw, uw))
+
+    # --- accelerations (seed eq. 3.1: Omega' = J^-1 T_bar, v' = M^-1 F_bar) ----
+    om_dot = hadamard_inv(Jdiag, sub(T0, ru_sum))
+    v_dot = hadamard_inv(Mdiag, sub(F0, u_sum))
+
+    qd = quaternion_rate(x[0], x[1], x[2], x[3], om, QUATERNION_GAIN)
+    dx[0], dx[1], dx[2], dx[3] = qd
+    dx[4], dx[5], dx[6] = b_dot
+    dx[7], dx[8], dx[9] = om_dot
+    dx[10], dx[11], dx[12] = v_dot
+    for k in range(3):
+        dx[L.IRP + k] = x[L.IRPD + k]
+        dx[L.IRPD + k] = u[k]
+        dx[L.IRB + k] = x[L.IRBD + k]
+        dx[L.IRBD + k] = u[3 + k]
+        dx[L.IRW + k] = x[L.IRWD + k]
+        dx[L.IRWD + k] = u[6 + k]
+    dx[L.MB] = u[L.MB_DOT]
+    dx[L.DELTA] = u[L.DELTA_DOT]
+
+
+@njit
+def kinetic_energy(x, p):
+    """T = 1/2 v.Mv + 1/2 Omega.J Omega + sum_i |P_i|^2 / (2 m_i)  (hull + added mass + point masses)."""
+    Mdiag = (p[L.P_MDIAG], p[L.P_MDIAG + 1], p[L.P_MDIAG + 2])
+    Jdiag = (p[L.P_JDIAG], p[L.P_JDIAG + 1], p[L.P_JDIAG + 2])
+    om = vec3(x, L.IOM)
+    v = vec3(x, L.IV)
+    T = 0.5 * dot(v, hadamard(Mdiag, v)) + 0.5 * dot(om, hadamard(Jdiag, om))
+    for m_i, ir, ird in ((p[L.P_MBAR], L.IRP, L.IRPD), (x[L.MB], L.IRB, L.IRBD),
+                         (p[L.P_MW], L.IRW, L.IRWD)):
+        w = add(add(v, cross(om, vec3(x, ir))), vec3(x, ird))
+        T += 0.5 * m_i * dot(w, w)
+    return T
+
+
+@njit
+def potential_energy(x, p):
+    """U = -g [(m_h - m) z + sum_i m_i (b + R r_i).k]   (z down; buoyancy acts at the CoB)."""
+    g = p[L.P_G]
+    R = rotation_from_quaternion(x[0], x[1], x[2], x[3])
+    z = x[L.IB + 2]
+    U = -g * (p[L.P_MH] - p[L.P_M]) * z
+    for m_i, ir in ((p[L.P_MBAR], L.IRP), (x[L.MB], L.IRB), (p[L.P_MW], L.IRW)):
+        U -= g * m_i * (z + matvec(R, vec3(x, ir))[2])
+    return U
+
+
+@njit
+def total_momenta(x, p):
+    """Inertial linear impulse R P and angular impulse R Pi + b x R P of glider + fluid,
+    with P = M v + sum_i P_i and Pi = J Omega + sum_i hat(r_i) P_i (Graver 2005, ch. 2)."""
+    Mdiag = (p[L.P_MDIAG], p[L.P_MDIAG + 1], p[L.P_MDIAG + 2])
+    Jdiag = (p[L.P_JDIAG], p[L.P_JDIAG + 1], p[L.P_JDIAG + 2])
+    R = rotation_from_quaternion(x[0], x[1], x[2], x[3])
+    om = vec3(x, L.IOM)
+    v = vec3(x, L.IV)
+    P = hadamard(Mdiag, v)
+    Pi = hadamard(Jdiag, om)
+    for m_i, ir, ird in ((p[L.P_MBAR], L.IRP, L.IRPD), (x[L.MB], L.IRB, L.IRBD),
+                         (p[L.P_MW], L.IRW, L.IRWD)):
+        r_i = vec3(x, ir)
+        Pi_ = point_mass_momentum(m_i, v, om, r_i, vec3(x, ird))
+        P = add(P, Pi_)
+        Pi = add(Pi, cross(r_i, Pi_))
+    RP = matvec(R, P)
+    return RP, add(matvec(R, Pi), cross(vec3(x, L.IB), RP))

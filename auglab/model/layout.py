@@ -1,0 +1,102 @@
+"""Index layout of the state, input and parameter vectors of the glider model.
+
+The compiled right-hand side works on flat float64 arrays; this module is the
+single place that says which slot holds what.  Everything is SI, angles in
+radians.
+
+State ``x`` (``NX`` = 33), following the control-transformed state of
+Graver (2005), section 2.x / the seed's "Control Transformation":
+
+=========  ======  ==========================================================
+slice      name    meaning
+=========  ======  ==========================================================
+0:4        q       attitude quaternion (scalar first), body -> inertial, R(q)
+4:7        b       position of the centre of buoyancy, inertial frame [m]
+7:10       Omega   angular velocity, body frame [rad/s]
+10:13      v       velocity of the centre of buoyancy, body frame [m/s]
+13:16      rp      moving-mass position, body frame [m]
+16:19      rp_dot  moving-mass velocity relative to the hull [m/s]
+19:22      rb      ballast position [m]
+22:25      rb_dot  ballast velocity relative to the hull [m/s]
+25:28      rw      static offset mass position [m]
+28:31      rw_dot  static offset mass velocity relative to the hull [m/s]
+31         mb      ballast mass [kg]
+32         delta   rudder angle [rad]
+=========  ======  ==========================================================
+
+Input ``u`` (``NU`` = 11): ``wp`` (0:3), ``wb`` (3:6), ``ww`` (6:9) are the
+accelerations of the internal masses relative to the hull [m/s^2]
+(the seed's ``w = (r_p'', r_b'', r_w'')``), ``mb_dot`` (9) the ballast pumping
+rate [kg/s] and ``delta_dot`` (10) the rudder rate [rad/s].
+"""
+
+# --- state -----------------------------------------------------------------
+Q = slice(0, 4)
+B = slice(4, 7)
+OMEGA = slice(7, 10)
+V = slice(10, 13)
+RP = slice(13, 16)
+RP_DOT = slice(16, 19)
+RB = slice(19, 22)
+RB_DOT = slice(22, 25)
+RW = slice(25, 28)
+RW_DOT = slice(28, 31)
+MB = 31
+DELTA = 32
+NX = 33
+
+# integer offsets (numba-friendly)
+IQ, IB, IOM, IV = 0, 4, 7, 10
+IRP, IRPD, IRB, IRBD, IRW, IRWD = 13, 16, 19, 22, 25, 28
+
+STATE_NAMES = (
+    "q0", "q1", "q2", "q3",
+    "x", "y", "z",
+    "Omega1", "Omega2", "Omega3",
+    "v1", "v2", "v3",
+    "rp1", "rp2", "rp3",
+    "rp1_dot", "rp2_dot", "rp3_dot",
+    "rb1", "rb2", "rb3",
+    "rb1_dot", "rb2_dot", "rb3_dot",
+    "rw1", "rw2", "rw3",
+    "rw1_dot", "rw2_dot", "rw3_dot",
+    "mb", "delta",
+)
+
+# --- inputs ----------------------------------------------------------------
+WP = slice(0, 3)
+WB = slice(3, 6)
+WW = slice(6, 9)
+MB_DOT = 9
+DELTA_DOT = 10
+NU = 11
+INPUT_NAMES = ("wp1", "wp2", "wp3", "wb1", "wb2", "wb3",
+               "ww1", "ww2", "ww3", "mb_dot", "delta_dot")
+
+# --- parameters --------------------------------------------------------------
+# Flat parameter vector built once per run by ``auglab.model.params.pack``.
+P_G = 0          # gravitational acceleration [m/s^2]
+P_M = 1          # displaced fluid mass m [kg]
+P_MH = 2         # hull mass m_h [kg]
+P_MBAR = 3       # moving mass m_bar [kg]
+P_MW = 4         # static offset mass m_w [kg]
+P_MDIAG = 5      # 5:8 diagonal of M = m_h I + M_f [kg]
+P_JDIAG = 8      # 8:11 diagonal of J = J_h + J_f [kg m^2]
+P_KL0 = 11
+P_KL = 12
+P_KBETA = 13
+P_KD0 = 14
+P_KD = 15
+P_KM0 = 16
+P_KM = 17
+P_KMY = 18
+P_KMR = 19
+P_KQ1 = 20
+P_KQ2 = 21
+P_KQ3 = 22
+P_KDDELTA = 23
+P_KSFDELTA = 24
+P_KMYDELTA = 25
+P_HYDRO = 26     # 1.0: hydrodynamic forces and moments on, 0.0: off
+P_MB_MIN_ACTIVE = 27  # ballast masses below this are left out of the block system [kg]
+NP = 28

@@ -1,0 +1,87 @@
+# Slocum-like benchmark model: the parameter set of the seed thesis (Tables 4.2-4.3),
+# which takes it from Graver (2005) and Bhatta (2006) / Mahmoudian (2009).
+# It is "Slocum-like": a benchmark model of the literature, not a vendor-identified Slocum.
+# Units: SI (kg, m, s); hydrodynamic coefficients multiply V^2 (and angles in radians).
+name: slocum
+description: Slocum-like benchmark glider of Graver (2005), as tabulated in the seed thesis
+depth_rating: 200.0          # [m]
+geometry:
+  length: 1.5                # [m]
+  radius: 0.11               # [m]
+mass:
+  m_h: 40.0                  # hull mass [kg]
+  m_b: 1.0                   # nominal ballast mass [kg]
+  m_bar: 9.0                 # internal moving mass [kg]
+  m_w: 0.0                   # static offset point mass [kg]
+  m: 50.0                    # displaced fluid mass [kg]
+  m_f: [5.0, 60.0, 70.0]     # added masses m_f1..3 [kg]
+  J: [4.0, 12.0, 11.0]       # J = J_h + J_f, principal [kg m^2]
+positions:
+  r_p: [0.0, 0.0, 0.05]      # moving mass at rest (r_p3 is its fixed vertical offset) [m]
+  r_b: [0.0, 0.0, 0.0]       # ballast at the centre of buoyancy [m]
+  r_w: [0.0, 0.0, 0.0]       # static offset mass [m]
+hydrodynamics:
+  K_L0: 0.0
+  K_L: 132.5
+  K_beta: 20.0
+  K_D0: 2.15
+  K_D: 25.0
+  K_M0: 0.0
+  K_M: -100.0
+  K_MY: 100.0
+  K_MR: -60.0
+  K_q1: -20.0
+  K_q2: -60.0
+  K_q3: -20.0
+rudder:
+  K_D_delta: 2.0
+  K_SF_delta: 5.0
+  K_MY_delta: 1.0
+actuators:
+  rp1_range: [-0.10, 0.10]   # moving-mass travel along x [m]
+  rp2_range: [-0.05, 0.05]   # lateral travel (roll actuation) [m]
+  rp_accel_max: 0.02         # moving-mass acceleration limit [m/s^2] (the seed's 0.02)
+  rp_speed_max: 0.01         # moving-mass speed limit [m/s]
+  mb_range: [0.5, 1.5]       # ballast mass range [kg]
+  pump_rate: 0.01            # ballast pumping rate [kg/s]
+  rudder_max_deg: 30.0       # rudder deflection limit [deg]
+  rudder_rate_deg_s: 10.0    # rudder slew rate [deg/s]
+g: 9.81                      # [m/s^2]
+provenance:
+  depth_rating: "estimated: Slocum shallow (200 m) rating; only used to scale missions"
+  geometry.length: "published: seed Table 4.2"
+  geometry.radius: "published: seed Table 4.2"
+  mass.m_h: "published: seed Table 4.2"
+  mass.m_b: "published: seed Table 4.2"
+  mass.m_bar: "published: seed Table 4.2"
+  mass.m_w: "published: seed Table 4.2"
+  mass.m: "published: seed Table 4.2"
+  mass.m_f: "published: seed Table 4.2"
+  mass.J: "published: seed Table 4.2 (J_1,2,3, read as J = J_h + J_f as in Graver 2005)"
+  positions.r_p: "published: seed Table 4.4 (r_p3 = 0.05 m); r_p1, r_p2 start at zero"
+  positions.r_b: "published: seed section 3.2 (ballast at the CoB, r_b = 0)"
+  positions.r_w: "published: seed section 3.2 (m_w = 0, position irrelevant)"
+  hydrodynamics.K_L0: "published: seed Table 4.3"
+  hydrodynamics.K_L: "published: seed Table 4.3"
+  hydrodynamics.K_beta: "published: seed Table 4.3"
+  hydrodynamics.K_D0: "published: seed Table 4.3"
+  hydrodynamics.K_D: "published: seed Table 4.3"
+  hydrodynamics.K_M0: "published: seed Table 4.3"
+  hydrodynamics.K_M: "published: seed Table 4.3"
+  hydrodynamics.K_MY: "published: seed Table 4.3"
+  hydrodynamics.K_MR: "published: seed Table 4.3"
+  hydrodynamics.K_q1: "published: seed Table 4.3"
+  hydrodynamics.K_q2: "published: seed Table 4.3"
+  hydrodynamics.K_q3: "published: seed Table 4.3"
+  rudder.K_D_delta: "published: seed section 4.4.1 (Using a Rudder)"
+  rudder.K_SF_delta: "published: seed section 4.4.1 (Using a Rudder)"
+  rudder.K_MY_delta: "published: seed section 4.4.1 (Using a Rudder)"
+  actuators.rp1_range: "estimated: +/-0.10 m covers the trims of glide angles 10-60 deg; uncertain by a factor 2"
+  actuators.rp2_range: "estimated: +/-0.05 m, enough for the seed's roll-turn offset of 0.02 m"
+  actuators.rp_accel_max: "published: seed section 4.3 (0.02 m/s^2 at each inflection)"
+  actuators.rp_speed_max: "estimated: 1 cm/s, typical of battery-pack pitch actuators; uncertain by a factor 3"
+  actuators.mb_range: "estimated: +/-0.5 kg about the nominal 1 kg ballast"
+  actuators.pump_rate: "estimated: 10 g/s, a shallow Slocum pump moves ~0.25 L in ~25 s"
+  actuators.rudder_max_deg: "estimated: 30 deg, covers the seed's 25 deg spiral"
+  actuators.rudder_rate_deg_s: "estimated: 10 deg/s servo slew rate"
+  g: "published: seed (g = 9.81 m/s^2)"
