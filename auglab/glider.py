@@ -134,17 +134,17 @@ def _get(d: Mapping, path: str, where: str):
     return cur
 
 
-def _number(d, path, where, *, lo=-math.inf, hi=math.inf, lo_open=False, unit="",
-            allow_inf=False):
-    val = _get(d, path, where)
-    name = f"{where}.{path}"
+def _number(d, path, where, **kw):
+    return _check_number(_get(d, path, where), f"{where}.{path}", **kw)
+
+
+def _check_number(val, name, *, lo=-math.inf, hi=math.inf, lo_open=False, unit="", allow_inf=False):
     if isinstance(val, bool) or not isinstance(val, (int, float)):
         raise ConfigError(name, val, f"must be a number{(' [' + unit + ']') if unit else ''}")
     val = float(val)
     if math.isnan(val) or (math.isinf(val) and not allow_inf):
         raise ConfigError(name, val, "must be a finite number")
-    bad = val < lo or val > hi or (lo_open and val == lo)
-    if bad:
+    if val < lo or val > hi or (lo_open and val == lo):
         lo_s = "(" if lo_open else "["
         raise ConfigError(name, val, f"must lie in {lo_s}{lo:g}, {hi:g}]{(' ' + unit) if unit else ''}")
     return val
@@ -157,7 +157,7 @@ def _vector(d, path, where, n, *, lo=-math.inf, lo_open=False, unit=""):
         raise ConfigError(name, val, f"must be a list of {n} numbers{(' [' + unit + ']') if unit else ''}")
     out = []
     for i, x in enumerate(val):
-        out.append(_number({"_": x}, "_", f"{name}[{i}]", lo=lo, lo_open=lo_open, unit=unit))
+        out.append(_check_number(x, f"{name}[{i}]", lo=lo, lo_open=lo_open, unit=unit))
     return tuple(out)
 
 
@@ -210,8 +210,8 @@ def glider_from_dict(d: Mapping, where: str = "glider", source: str = "") -> Gli
         r_w=_vector(d, "positions.r_w", where, 3, unit="m"),
         hydro=hydro, rudder=rudder, actuators=act,
         g=_number(d, "g", where, unit="m/s^2", lo=0.0, lo_open=True),
-        depth_rating=_number({"_": depth}, "_", f"{where}.depth_rating", unit="m",
-                             lo=0.0, lo_open=True, allow_inf=True),
+        depth_rating=_check_number(depth, f"{where}.depth_rating", unit="m",
+                                   lo=0.0, lo_open=True, allow_inf=True),
         provenance=dict(d.get("provenance") or {}),
         source=source,
     )

@@ -1,0 +1,1 @@
+"""Stability analysis of glide equilibria (linearisation, modes, atlas, LQR) on python-control."""
