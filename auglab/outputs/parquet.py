@@ -1,0 +1,116 @@
+"""Parquet output: streamed row groups, units in the field metadata, atomic renames.
+
+Every file is written under a temporary name in the same directory and renamed
+into place when complete, so a killed job never leaves a Parquet file that
+looks finished.
+"""
+from __future__ import annotations
+
+import contextlib
+import os
+from pathlib import Path
+from typing import Mapping
+
+import pandas as pd
+
+
+@contextlib.contextmanager
+def atomic_path(path: str | os.PathLike):
+    """Yield a temporary path beside ``path``; rename it to ``path`` on success."""
+    path = Path(path)
+    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
+    try:
+        yield tmp
+        os.replace(tmp, path)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
+
+
+def _schema(df: pd.DataFrame, units: Mapping[str, str] | None):
+    import pyarrow as pa
+    table = pa.Table.from_pandas(df, preserve_index=False)
+    fields = []
+    for f in table.schema:
+        unit = (units or {}).get(f.name)
+        fields.append(f.with_metadata({"unit": unit}) if unit else f)
+    return pa.schema(fields, metadata=table.schema.metadata)
+
+
+def write_table(path, df: pd.DataFrame, units: Mapping[str, str] | None = None,
+                metadata: Mapping[str, str] | None = None) -> Path:
+    """Write a whole DataFrame atomically (zstd), units as per-field metadata."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+    schema = _schema(df, units)
+    if metadata:
+        schema = schema.with_metadata({**(schema.metadata or {}),
+                                       **{k.encode(): str(v).encode() for k, v in metadata.items()}})
+    table = pa.Table.from_pandas(df, schema=schema, preserve_index=False)
+    with atomic_path(path) as tmp:
+        pq.write_table(table, tmp, compression="zstd")
+    return Path(path)
+
+
+def read_table(path) -> pd.DataFrame:
+    return pd.read_parquet(path)
+
+
+class ParquetStream:
+    """Append DataFrame blocks to one Parquet file as row groups; ``close()`` publishes it.
+
+    The schema (and the units) come from the first block; later blocks must
+    have the same columns.  Memory stays bounded by one block.
+    """
+
+    def __init__(self, path, units: Mapping[str, str] | None = None):
+        self.path = Path(path)
+        self.units = dict(units or {})
+        self._tmp = self.path.with_name(f".{self.path.name}.tmp-{os.getpid()}")
+        self._writer = None
+        self._schema = None
+        self.rows = 0
+
+    def write(self, df: pd.DataFrame) -> None:
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+        if df is None or len(df) == 0:
+            return
+        if self._writer is None:
+            self._schema = _schema(df, self.units)
+            self._writer = pq.ParquetWriter(self._tmp, self._schema, compression="zstd")
+        self._writer.write_table(pa.Table.from_pandas(df, schema=self._schema, preserve_index=False))
+        self.rows += len(df)
+
+    def close(self, empty_like: pd.DataFrame | None = None) -> Path:
+        """Finish the file and rename it into place (an empty table if nothing was written)."""
+        if self._writer is None:
+            write_table(self.path, empty_like if empty_like is not None else pd.DataFrame(), self.units)
+            return self.path
+        self._writer.close()
+        os.replace(self._tmp, self.path)
+        self._writer = None
+        return self.path
+
+    def abort(self) -> None:
+        if self._writer is not None:
+            self._writer.close()
+            self._writer = None
+        if self._tmp.exists():
+            self._tmp.unlink()
+
+
+def arrow_safe(df: pd.DataFrame) -> pd.DataFrame:
+    """Make object columns storable: all-number columns numeric, mixed ones strings (None kept)."""
+    df = df.copy()
+    for c in df.columns:
+        if df[c].dtype != object:
+            continue
+        vals = [v for v in df[c] if v is not None and not (isinstance(v, float) and v != v)]
+        if all(isinstance(v, bool) for v in vals) and vals:
+            continue
+        if all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in vals):
+            df[c] = pd.to_numeric(df[c], errors="coerce")
+        elif not all(isinstance(v, str) for v in vals):
+            df[c] = [None if (v is None or (isinstance(v, float) and v != v)) else str(v) for v in df[c]]
+    return df

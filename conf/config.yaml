@@ -1,0 +1,40 @@
+# auglab: top-level experiment config.  Compose  glider x mission x controller;
+# sweep anything with -m, e.g.  python -m auglab mission=spiral glider=slocum -m rudder=15,25
+defaults:
+  - glider: slocum
+  - mission: spiral
+  - controller: open_loop
+  - override hydra/launcher: local
+  - _self_
+
+task: mission            # mission | stability
+# --- the keys people sweep most; the mission configs interpolate them -------------
+rudder: 25.0             # rudder angle of the spiral mission [deg]
+glide_angle_deg: 25.0    # glide angle magnitude [deg] (dives at -glide_angle_deg)
+speed: 0.3               # glide speed through water [m/s]
+rp2: 0.02                # lateral moving-mass offset of the roll-turn mission [m]
+cycles: 4                # sawtooth legs (half-cycles)
+# --- outputs ----------------------------------------------------------------------
+dt_out: 1.0              # output interval of the time series [s]
+resume: false            # skip jobs whose results are complete (re-run a sweep into its dir)
+glider_file: null        # a user's glider YAML (python -m auglab glider=/path/my.yaml sets it)
+viz:
+  rerun: true            # write trajectory.rrd per run (and sweep.rrd per sweep)
+plot: all                # PNGs: all | none | a list such as [3D,theta,rp1]
+
+hydra:
+  run:
+    dir: runs/${now:%Y-%m-%d}/${now:%H-%M-%S}
+  sweep:
+    dir: runs/${now:%Y-%m-%d}/${now:%H-%M-%S}
+    subdir: ${hydra.job.override_dirname}
+  job:
+    chdir: false
+    config:
+      override_dirname:
+        kv_sep: "="
+        item_sep: ","
+        exclude_keys: [resume, hydra.sweep.dir, hydra.run.dir, hydra/launcher, viz.rerun, plot]
+  callbacks:
+    sweep_summary:
+      _target_: auglab.runner.app.SweepSummary

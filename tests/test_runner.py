@@ -1,0 +1,137 @@
+"""The experiment runner as users type it (issue #4): sweeps, failures, resume, launchers."""
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pyarrow.dataset as ds
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+FAST = ["plot=none", "viz.rerun=false"]
+
+
+def auglab(args, cwd, check=True, timeout=600):
+    env = dict(os.environ, PYTHONPATH=str(ROOT), HYDRA_FULL_ERROR="0")
+    p = subprocess.run([sys.executable, "-m", "auglab", *args], cwd=cwd, env=env,
+                       capture_output=True, text=True, timeout=timeout)
+    if check and p.returncode != 0:
+        raise AssertionError(f"exit {p.returncode}\nSTDOUT\n{p.stdout}\nSTDERR\n{p.stderr}")
+    return p
+
+
+def sweep_dirs(cwd):
+    return sorted(p.parent for p in Path(cwd).glob("runs/*/*/summary.parquet"))
+
+
+def test_the_readme_command_runs_a_parallel_sweep(tmp_path):
+    auglab(["mission=spiral", "glider=slocum", "-m", "rudder=15,25"], tmp_path)
+    (sweep,) = sweep_dirs(tmp_path)
+    jobs = sorted(p.parent for p in sweep.glob("*/summary.parquet"))
+    assert len(jobs) == 2
+    assert [("rudder=15" in j.name, "rudder=25" in j.name) for j in jobs] == [(True, False), (False, True)]
+    for j in jobs:
+        for f in ("timeseries.parquet", "events.parquet", "summary.parquet", "config.yaml",
+                  "provenance.json", "trajectory.rrd"):
+            assert (j / f).is_file(), (j, f)
+        assert not list(j.glob(".*tmp*")), "temporary files left behind"
+    df = pd.read_parquet(sweep / "summary.parquet")
+    assert sorted(df["rudder"]) == [15.0, 25.0]
+    assert (df["status"] == "ok").all()
+    radius = [c for c in df.columns if "radius" in c and "fit" in c][0]
+    r15, r25 = (float(df.loc[df.rudder == r, radius].iloc[0]) for r in (15.0, 25.0))
+    assert r25 < r15, "a larger rudder angle must turn tighter"
+    # readable as a pyarrow dataset too, and the time series carries its units
+    assert ds.dataset(str(sweep / "summary.parquet")).count_rows() == 2
+    import pyarrow.parquet as pq
+    schema = pq.read_schema(jobs[0] / "timeseries.parquet")
+    assert schema.field("z").metadata[b"unit"] == b"m"
+    assert schema.field("theta").metadata[b"unit"] == b"rad"
+    assert (sweep / "report.md").is_file() and (sweep / "report.csv").is_file()
+
+
+def test_two_mission_sweep(tmp_path):
+    auglab(["-m", "glider=slocum", "mission=sawtooth,spiral", *FAST], tmp_path)
+    (sweep,) = sweep_dirs(tmp_path)
+    df = pd.read_parquet(sweep / "summary.parquet")
+    assert sorted(df["mission"]) == ["sawtooth", "spiral"]
+    assert (df["status"] == "ok").all()
+
+
+def test_a_failing_job_does_not_take_down_the_sweep(tmp_path):
+    p = auglab(["-m", "mission=spiral", "glide_angle_deg=25,3", *FAST], tmp_path, check=False)
+    assert p.returncode != 0, "the exit code must tell the user that a job failed"
+    (sweep,) = sweep_dirs(tmp_path)
+    df = pd.read_parquet(sweep / "summary.parquet").set_index("glide_angle_deg")
+    assert df.loc[25.0, "status"] == "ok"
+    assert df.loc[3.0, "status"] == "failed"
+    assert "admissible glide angles" in df.loc[3.0, "message"]
+    ok_dir = sweep / df.loc[25.0, "job_dir"]
+    assert (ok_dir / "timeseries.parquet").is_file()
+
+
+def test_resume_skips_finished_jobs(tmp_path):
+    sweep = tmp_path / "runs" / "fixed"
+    args = ["-m", "mission=spiral", "rudder=15,25", f"hydra.sweep.dir={sweep}", *FAST]
+    auglab(args, tmp_path)
+    jobs = sorted(p.parent for p in sweep.glob("*/summary.parquet"))
+    keep, redo = jobs
+    stamp = {f.name: f.stat().st_mtime_ns for f in keep.iterdir()}
+    (redo / "summary.parquet").unlink()
+    (redo / "timeseries.parquet").unlink()
+    auglab([*args, "resume=true"], tmp_path)
+    assert {f.name: f.stat().st_mtime_ns for f in keep.iterdir()} == stamp
+    assert (redo / "summary.parquet").is_file() and (redo / "timeseries.parquet").is_file()
+    assert len(pd.read_parquet(sweep / "summary.parquet")) == 2
+
+
+def test_same_config_gives_identical_results(tmp_path):
+    a, b = tmp_path / "a", tmp_path / "b"
+    for d in (a, b):
+        auglab(["mission=spiral", "rudder=20", f"hydra.run.dir={d}", *FAST], tmp_path)
+    ta, tb = (pd.read_parquet(d / "timeseries.parquet") for d in (a, b))
+    pd.testing.assert_frame_equal(ta, tb, check_exact=True)
+    sa, sb = (pd.read_parquet(d / "summary.parquet").drop(columns=["wall_time_s"]) for d in (a, b))
+    pd.testing.assert_frame_equal(sa, sb, check_exact=True)
+
+
+def test_submitit_local_launcher(tmp_path):
+    auglab(["-m", "hydra/launcher=submitit_local", "mission=spiral", "rudder=15,25", *FAST], tmp_path)
+    (sweep,) = sweep_dirs(tmp_path)
+    df = pd.read_parquet(sweep / "summary.parquet")
+    assert sorted(df["rudder"]) == [15.0, 25.0] and (df["status"] == "ok").all()
+
+
+@pytest.mark.parametrize("args,needle", [
+    (["mission=nosuchmission"], "Could not find 'mission/nosuchmission'"),
+    (["nosuchkey=3"], "Could not override 'nosuchkey'"),
+    (["glider=nosuchglider"], "Could not find 'glider/nosuchglider'"),
+])
+def test_unknown_groups_and_keys_give_hydras_error(tmp_path, args, needle):
+    p = auglab(args, tmp_path, check=False)
+    assert p.returncode != 0
+    assert needle in p.stderr
+    assert "auglab/" not in p.stderr, "a traceback from auglab instead of Hydra's message"
+
+
+def test_cfg_job_and_help(tmp_path):
+    p = auglab(["mission=spiral", "rudder=15", "--cfg", "job"], tmp_path)
+    assert "rudder: 15" in p.stdout and "glider:" in p.stdout
+    p = auglab(["--help"], tmp_path)
+    assert "mission" in p.stdout and "glider" in p.stdout
+
+
+def test_report_command(tmp_path):
+    auglab(["-m", "mission=spiral", "rudder=15,25", *FAST], tmp_path)
+    (sweep,) = sweep_dirs(tmp_path)
+    (sweep / "report.md").unlink()
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    p = subprocess.run([sys.executable, "-m", "auglab.report", str(sweep)], capture_output=True,
+                       text=True, env=env, cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+    assert "rudder" in p.stdout
+    md = (sweep / "report.md").read_text()
+    assert md.count("\n| ") >= 3  # header + 2 rows
+    csv = pd.read_csv(sweep / "report.csv")
+    assert len(csv) == 2
