@@ -118,19 +118,22 @@ class Plant:
     dt_out : output interval [s] (samples at multiples of it, from the dense output)
     sink : called with each full block of output rows (array, columns t + state);
         by default the rows are kept in memory and returned by ``output()``
+    mass_table, current : the water (displaced mass m(z), current v_c), see
+        ``auglab.model.params.pack``; the state's v is relative to the water
     """
 
     def __init__(self, glider, x0, *, t0: float = 0.0, dt_out: float = 1.0,
                  rtol: float = DEFAULT_RTOL, atol: float = DEFAULT_ATOL, max_step: float = math.inf,
                  hydrodynamics: bool = True, gravity: bool = True, buffer_rows: int = 16384,
-                 sink: Callable[[np.ndarray], None] | None = None):
+                 sink: Callable[[np.ndarray], None] | None = None, mass_table=None, current=None):
         from auglab.solver import integrate  # compiled on first use
         self._integrate = integrate
         check_state(x0, "x0")
         if not dt_out > 0:
             raise ConfigError("dt_out", dt_out, "must be > 0 s")
         self.glider = glider
-        self.p = pack(glider, hydrodynamics=hydrodynamics, gravity=gravity)
+        self.p = pack(glider, hydrodynamics=hydrodynamics, gravity=gravity,
+                      mass_table=mass_table, current=current)
         self.x = np.array(x0, dtype=float)
         self.t = float(t0)
         self.dt_out = float(dt_out)
@@ -269,7 +272,8 @@ def simulate(glider, x0, duration: float, inputs=None, *, control_period: float 
              dt_out: float = 1.0, t0: float = 0.0, rtol: float = DEFAULT_RTOL,
              atol: float = DEFAULT_ATOL, max_step: float = math.inf,
              hydrodynamics: bool = True, gravity: bool = True,
-             events: Sequence[LinearEvent] = (), schedule: Iterable | None = None) -> pd.DataFrame:
+             events: Sequence[LinearEvent] = (), schedule: Iterable | None = None,
+             mass_table=None, current=None) -> pd.DataFrame:
     """Integrate the glider model from ``x0`` for ``duration`` seconds.
 
     Parameters
@@ -286,6 +290,7 @@ def simulate(glider, x0, duration: float, inputs=None, *, control_period: float 
     events : LinearEvent list; the run stops at the first one crossed
         (``df.attrs["event"]`` names it).
     hydrodynamics, gravity : switch terms off (invariant checks)
+    mass_table, current : the water around the glider (``auglab.model.params.pack``)
 
     Returns
     -------
@@ -297,7 +302,8 @@ def simulate(glider, x0, duration: float, inputs=None, *, control_period: float 
     if not duration > 0:
         raise ConfigError("duration", duration, "must be > 0 s")
     plant = Plant(glider, x0, t0=t0, dt_out=dt_out, rtol=rtol, atol=atol, max_step=max_step,
-                  hydrodynamics=hydrodynamics, gravity=gravity)
+                  hydrodynamics=hydrodynamics, gravity=gravity, mass_table=mass_table,
+                  current=current)
     t_end = t0 + duration
     segments: list[tuple[float, np.ndarray]] = []  # (start time, u) for the input columns
     event_name = None

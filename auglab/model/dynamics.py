@@ -25,6 +25,7 @@ from auglab.model._jit import njit
 from auglab.model.frames import (add, cross, dot, gravity_direction_body, hadamard,
                                  hadamard_inv, matvec, quaternion_rate,
                                  rotation_from_quaternion, scale, sub)
+from auglab.model.environment import current_velocity, displaced_mass
 from auglab.model.hydrodynamics import hydrodynamic_force, hydrodynamic_moment
 
 QUATERNION_GAIN = 1.0  # [1/s] pull of |q| back to one; has no effect on R(q)
@@ -103,28 +104,14 @@ def _solve_inplace(a, n):
 
 
 @njit
-def _hat_Jinv_hat(r_i, Jdiag, r_j, row, col):
-    """Entry (row, col) of hat(r_i) J^-1 hat(r_j)."""
-    # hat(r)[a, b] = -eps_abc r_c
-    s = 0.0
-    for k in range(3):
-        hik = _hat_entry(r_i, row, k)
-        if hik != 0.0:
-            hkj = _hat_entry(r_j, k, col)
-            if hkj != 0.0:
-                s += hik * hkj / Jdiag[k]
-    return s
-
-
-@njit
-def _hat_entry(r, a, b):
-    if a == b:
-        return 0.0
-    if a == 0:
-        return -r[2] if b == 1 else r[1]
-    if a == 1:
-        return r[2] if b == 0 else -r[0]
-    return -r[1] if b == 0 else r[0]
+def hat_D_hat(a, d, b):
+    """hat(a) diag(d) hat(b) as a 3-tuple of rows (d = the diagonal of J^-1)."""
+    a1, a2, a3 = a
+    b1, b2, b3 = b
+    d1, d2, d3 = d
+    return ((-a3 * b3 * d2 - a2 * b2 * d3, a2 * b1 * d3, a3 * b1 * d2),
+            (a1 * b2 * d3, -a3 * b3 * d1 - a1 * b1 * d3, a3 * b2 * d1),
+            (a1 * b3 * d2, a2 * b3 * d1, -a2 * b2 * d1 - a1 * b1 * d2))
 
 
 @njit
@@ -136,33 +123,45 @@ def control_transformation(Mdiag, Jdiag, masses, rs, rdots, ws, om, a0, al0, thr
     F_ij = M^-1 - hat(r_i) J^-1 hat(r_j) + delta_ij I / m_i   (seed eq. 3.5) and
     Z_i = -M^-1 F0 - Omega x r_i_dot - (J^-1 T0) x r_i        (seed eqs. 3.6-3.8),
     where a0 = M^-1 F0 and al0 = J^-1 T0 are the drift accelerations without
-    internal forces.  A mass not above ``thr`` is left out: its rows and
-    columns are replaced by the identity and its force is zero.
-    The forces are returned in ``work[0:9, 9]``.
+    internal forces.  Masses not above ``thr`` are left out of the system (their
+    force is zero).  The forces are returned in ``work[3*i:3*i+3, 9]`` for
+    mass i = 0 (moving), 1 (ballast), 2 (offset).
     """
+    Jinv = (1.0 / Jdiag[0], 1.0 / Jdiag[1], 1.0 / Jdiag[2])
+    slot = (-1, -1, -1)
+    n = 0
     for bi in range(3):
-        active_i = masses[bi] > thr
+        if masses[bi] > thr:
+            slot = (n if bi == 0 else slot[0], n if bi == 1 else slot[1], n if bi == 2 else slot[2])
+            n += 1
+    N = 3 * n
+    for bi in range(3):
+        si = slot[bi]
+        if si < 0:
+            continue
         r_i = rs[bi]
-        Z = (0.0, 0.0, 0.0)
-        if active_i:
-            Z = sub(scale(-1.0, add(a0, cross(om, rdots[bi]))), cross(al0, r_i))
+        Z = sub(scale(-1.0, add(a0, cross(om, rdots[bi]))), cross(al0, r_i))
         for a in range(3):
-            work[3 * bi + a, 9] = (ws[bi][a] - Z[a]) if active_i else 0.0
+            work[3 * si + a, N] = ws[bi][a] - Z[a]
         for bj in range(3):
-            active_j = masses[bj] > thr
-            r_j = rs[bj]
+            sj = slot[bj]
+            if sj < 0:
+                continue
+            H = hat_D_hat(r_i, Jinv, rs[bj])
             for a in range(3):
                 for c in range(3):
-                    if active_i and active_j:
-                        val = -_hat_Jinv_hat(r_i, Jdiag, r_j, a, c)
-                        if a == c:
-                            val += 1.0 / Mdiag[a]
-                            if bi == bj:
-                                val += 1.0 / masses[bi]
-                    else:
-                        val = 1.0 if (bi == bj and a == c) else 0.0
-                    work[3 * bi + a, 3 * bj + c] = val
-    _solve_inplace(work, 9)
+                    val = -H[a][c]
+                    if a == c:
+                        val += 1.0 / Mdiag[a]
+                        if bi == bj:
+                            val += 1.0 / masses[bi]
+                    work[3 * si + a, 3 * sj + c] = val
+    _solve_inplace(work, N)
+    # scatter the solution (column N, compact order) into column 9 by mass index
+    for bi in range(2, -1, -1):
+        si = slot[bi]
+        for a in range(3):
+            work[3 * bi + a, 9] = work[3 * si + a, N] if si >= 0 else 0.0
 
 
 @njit
@@ -186,7 +185,8 @@ def rhs(t, x, u, p, dx, work):
 
     R = rotation_from_quaternion(x[0], x[1], x[2], x[3])
     k_body = gravity_direction_body(R)
-    b_dot = matvec(R, vec3(x, L.IV))
+    # kinematics: b' = R v + v_c(b, t), v relative to the water (model/environment.py)
+    b_dot = add(matvec(R, vec3(x, L.IV)), current_velocity(p, vec3(x, L.IB), t))
     om = vec3(x, L.IOM)
     v = vec3(x, L.IV)
     rp, rpd = vec3(x, L.IRP), vec3(x, L.IRPD)
@@ -201,7 +201,7 @@ def rhs(t, x, u, p, dx, work):
     Pw = point_mass_momentum(mw, v, om, rw, rwd)
 
     # --- external forces and moments ----------------------------------------
-    m0 = p[L.P_MH] + mbar + mb + mw - p[L.P_M]
+    m0 = p[L.P_MH] + mbar + mb + mw - displaced_mass(p, x[L.IB + 2])
     F_ext = (0.0, 0.0, 0.0)
     T_ext = (0.0, 0.0, 0.0)
     if p[L.P_HYDRO] != 0.0:

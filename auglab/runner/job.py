@@ -18,7 +18,6 @@ become the summary's status and message.
 from __future__ import annotations
 
 import json
-import math
 import sys
 import time
 import traceback
@@ -31,7 +30,8 @@ import pandas as pd
 from auglab.errors import SimulationError
 from auglab.outputs.parquet import arrow_safe
 
-FINISHED_FILES = ("summary.parquet",)
+#: a depth no glider reaches (deeper than the deepest ocean) [m]: beyond it the run has diverged
+MAX_DEPTH = 12_000.0
 
 
 def flatten(d: Mapping, prefix: str = "") -> dict[str, Any]:
@@ -128,8 +128,7 @@ def _run_mission(cfg: Mapping, glider, out: Path, summary: dict) -> None:
     mission = dict(cfg["mission"])
     controller = dict(cfg.get("controller") or {"kind": "open_loop"})
     stream = ParquetStream(out / "timeseries.parquet", units=TABLE_UNITS)
-    max_depth = 3.0 * float(glider.depth_rating) if math.isfinite(glider.depth_rating) else 1e5
-    checks = (_BoundsCheck(max_depth), _Progress(summary.get("job", ""), mission.get("duration")))
+    checks = (_BoundsCheck(MAX_DEPTH), _Progress(summary.get("job", ""), mission.get("duration")))
 
     def sink(df):
         for c in checks:

@@ -1,0 +1,161 @@
+"""Speed benchmarks of auglab (issue #8).  Run by hand:  python benchmarks/run.py [--quick]
+
+Prints a table of the figures with the machine's core count; medians of several runs.
+Nothing here is asserted: the physics tests guard correctness, this measures speed.
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+
+def median_time(fn, repeat):
+    ts = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        fn()
+        ts.append(time.perf_counter() - t)
+    return statistics.median(ts), ts
+
+
+def bench_rhs(repeat):
+    from numba import njit
+
+    import auglab
+    from auglab.model.dynamics import rhs
+    from auglab.model.params import pack
+
+    g = auglab.load_glider("slocum")
+    x = auglab.glide_state(g, auglab.steady_glide(g, -25, 0.3))
+    x[32] = math.radians(25)
+    p = pack(g)
+    u = np.zeros(11)
+    u[0] = 0.001
+    dx = np.empty(33)
+    work = np.empty((9, 10))
+
+    @njit
+    def loop(n, x, u, p, dx, work):
+        s = 0.0
+        for i in range(n):
+            x[10] += 1e-12
+            rhs(0.0, x, u, p, dx, work)
+            s += dx[10]
+        return s
+
+    loop(10, x, u, p, dx, work)
+    n = 200_000
+    med, _ = median_time(lambda: loop(n, x, u, p, dx, work), repeat)
+    return med / n
+
+
+def bench_spiral(repeat):
+    import auglab
+    g = auglab.load_glider("slocum")
+    x = auglab.glide_state(g, auglab.steady_glide(g, -25, 0.3))
+    x[32] = math.radians(25)
+    auglab.simulate(g, x, 10.0)
+
+    def run():
+        return auglab.simulate(g, x, 2000.0, dt_out=1.0, rtol=1e-6, atol=1e-8)
+    med, _ = median_time(run, repeat)
+    return med
+
+
+def bench_cli(repeat, extra=()):
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    with tempfile.TemporaryDirectory() as d:
+        cmd = [sys.executable, "-m", "auglab", "mission=spiral", "rudder=25", *extra]
+        subprocess.run(cmd, cwd=d, env=env, capture_output=True, check=True)  # warm caches
+        med, _ = median_time(lambda: subprocess.run(cmd, cwd=d, env=env, capture_output=True,
+                                                    check=True), repeat)
+    return med
+
+
+def bench_sawtooth_30d(days=30.0):
+    """30-day open-loop sawtooth between 5 m and 1000 m, in-process; returns (s, peak MB, legs)."""
+    import resource
+
+    from auglab.missions import run_mission
+    import auglab
+    g = auglab.load_glider("slocum")
+    mission = {"kind": "sawtooth", "min_depth": 5.0, "max_depth": 1000.0, "glide_angle_deg": 25.0,
+               "speed": 0.3, "cycles": None, "duration": days * 86400.0}
+    rows = [0]
+
+    def sink(df):
+        rows[0] += len(df)
+    run_mission(g, dict(mission, duration=3600.0), {"kind": "open_loop"}, dt_out=60.0,
+                timeseries_sink=sink)
+    t = time.perf_counter()
+    res = run_mission(g, mission, {"kind": "open_loop"}, dt_out=60.0, timeseries_sink=sink)
+    wall = time.perf_counter() - t
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    legs = res.summary.get("legs", res.summary.get("n_legs"))
+    return wall, peak, legs
+
+
+def bench_sweep(n_jobs_total=100):
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    rudders = ",".join(str(10 + 15 * i / (n_jobs_total - 1)) for i in range(n_jobs_total))
+    out = {}
+    with tempfile.TemporaryDirectory() as d:
+        for n in (1, 2):
+            cmd = [sys.executable, "-m", "auglab", "-m", "mission=spiral", f"rudder={rudders}",
+                   "plot=none", "viz.rerun=false", f"hydra.launcher.n_jobs={n}",
+                   f"hydra.sweep.dir={d}/n{n}"]
+            t = time.perf_counter()
+            subprocess.run(cmd, cwd=d, env=env, capture_output=True, check=True)
+            out[n] = time.perf_counter() - t
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true", help="fewer repeats, no 100-job sweep")
+    ap.add_argument("--days", type=float, default=30.0)
+    args = ap.parse_args()
+    rep = 3 if args.quick else 7
+    rows = []
+    rows.append(("rhs evaluation (full 6-DOF + control transformation)",
+                 f"{bench_rhs(rep) * 1e6:.2f} us", "<= 2 us"))
+    s = bench_spiral(rep)
+    rows.append(("2000 s rudder-25 spiral, in-process simulate", f"{s * 1e3:.1f} ms "
+                 f"({2000 / s:.2g}x real time)", "<= 10 ms"))
+    rows.append(("python -m auglab mission=spiral rudder=25 (all outputs)",
+                 f"{bench_cli(rep if not args.quick else 2):.2f} s", "<= 3 s"))
+    rows.append(("  same with plot=none viz.rerun=false",
+                 f"{bench_cli(rep if not args.quick else 2, ['plot=none', 'viz.rerun=false']):.2f} s", ""))
+    try:
+        wall, peak, legs = bench_sawtooth_30d(args.days)
+        wall3, peak3, _ = bench_sawtooth_30d(args.days / 10)
+        rows.append((f"{args.days:g}-day sawtooth 5-1000 m, open loop ({legs} legs)", f"{wall:.2f} s", "<= 15 s"))
+        rows.append(("peak RSS: 1/10 of that mission vs whole", f"{peak3:.0f} MB vs {peak:.0f} MB", "flat"))
+    except ImportError as e:
+        rows.append(("30-day sawtooth", f"unavailable ({e})", ""))
+    if not args.quick:
+        sw = bench_sweep()
+        eff = sw[1] / (2 * sw[2])
+        rows.append(("100-job spiral sweep, 1 vs 2 workers", f"{sw[1]:.1f} s vs {sw[2]:.1f} s "
+                     f"(efficiency {100 * eff:.0f} %)", ">= 80 %"))
+    print(f"\nauglab benchmarks on {os.cpu_count()} cores, Python {sys.version.split()[0]}\n")
+    w = max(len(r[0]) for r in rows)
+    print(f"{'figure':<{w}}  {'measured':<40} target")
+    for r in rows:
+        print(f"{r[0]:<{w}}  {r[1]:<40} {r[2]}")
+
+
+if __name__ == "__main__":
+    main()
