@@ -6,6 +6,9 @@ The public API (see README.md):
 * ``steady_glide``, ``admissible_glide_angles``, ``steady_spiral`` - equilibria
 * ``simulate`` - integrate the 6-DOF Graver (2005) model
 * ``initial_state``, ``glide_state``, ``spiral_state`` - model states
+* ``run_mission`` - a mission (sawtooth, spiral, rollturn, waypoint) with a controller
+* ``linearize``, ``planar_subsystem``, ``mode_table``, ``design_lqr``, atlases - stability
+* ``compose_config`` - a config composed as the command line would
 """
 __version__ = "0.1.0"
 
@@ -24,6 +27,15 @@ _API = {
     "initial_state": "auglab.simulation",
     "Plant": "auglab.simulation",
     "LinearEvent": "auglab.simulation",
+    "run_mission": "auglab.missions",
+    "MissionResult": "auglab.missions",
+    "linearize": "auglab.analysis",
+    "planar_subsystem": "auglab.analysis",
+    "mode_table": "auglab.analysis",
+    "design_lqr": "auglab.analysis",
+    "glide_atlas": "auglab.analysis",
+    "spiral_atlas": "auglab.analysis",
+    "compose_config": "auglab.runner.compose",
     "ConfigError": "auglab.errors",
     "InadmissibleGlideError": "auglab.errors",
     "UnknownGliderError": "auglab.errors",

@@ -29,6 +29,9 @@ def main() -> None:
 
     from auglab.glider import config_dir
     from auglab.runner.app import task_function
+    from auglab.runner.resolvers import register_resolvers
+
+    register_resolvers()
 
     sys.argv = [sys.argv[0]] + normalise_argv(sys.argv[1:])
     app = hydra.main(config_path=str(config_dir()), config_name="config", version_base="1.3")(

@@ -89,6 +89,13 @@ class Glider:
     actuators: Actuators
     g: float = 9.81
     depth_rating: float = math.inf
+    #: status of the lateral coefficients: published | derived | estimated | unknown
+    lateral_coefficients: str = "published"
+    #: status of the rudder coefficients: published | estimated | unknown | no_rudder
+    rudder_coefficients: str = "published"
+    nominal_glide_angle_deg: float = 25.0  # the design's nominal steady glide (magnitude) [deg]
+    nominal_speed: float = 0.3             # [m/s]
+    design_inputs: Mapping = field(default_factory=dict, compare=False)
     provenance: Mapping[str, str] = field(default_factory=dict, compare=False)
     source: str = field(default="", compare=False)
 
@@ -120,7 +127,12 @@ class Glider:
             "rudder": dataclasses.asdict(self.rudder),
             "actuators": {**dataclasses.asdict(a), "rp1_range": list(a.rp1_range),
                           "rp2_range": list(a.rp2_range), "mb_range": list(a.mb_range)},
-            "g": self.g, "provenance": dict(self.provenance),
+            "g": self.g,
+            "lateral_coefficients": self.lateral_coefficients,
+            "rudder_coefficients": self.rudder_coefficients,
+            "nominal": {"glide_angle_deg": self.nominal_glide_angle_deg, "speed": self.nominal_speed},
+            "design_inputs": dict(self.design_inputs),
+            "provenance": dict(self.provenance),
         }
 
 
@@ -193,6 +205,8 @@ def glider_from_dict(d: Mapping, where: str = "glider", source: str = "") -> Gli
         raise ConfigError(f"{where}.actuators.mb_range", list(act.mb_range),
                           "ballast mass cannot be negative: min must be >= 0 kg")
     depth = d.get("depth_rating", math.inf)
+    from auglab.design.library import info_from_mapping
+    info = info_from_mapping(d, where)
     g = Glider(
         name=name,
         description=str(d.get("description", "")),
@@ -212,6 +226,11 @@ def glider_from_dict(d: Mapping, where: str = "glider", source: str = "") -> Gli
         g=_number(d, "g", where, unit="m/s^2", lo=0.0, lo_open=True),
         depth_rating=_check_number(depth, f"{where}.depth_rating", unit="m",
                                    lo=0.0, lo_open=True, allow_inf=True),
+        lateral_coefficients=info.lateral_coefficients,
+        rudder_coefficients=info.rudder_coefficients,
+        nominal_glide_angle_deg=info.nominal_glide_angle_deg,
+        nominal_speed=info.nominal_speed,
+        design_inputs=info.design_inputs,
         provenance=dict(d.get("provenance") or {}),
         source=source,
     )

@@ -4,18 +4,19 @@ defaults:
   - glider: slocum
   - mission: spiral
   - controller: open_loop
+  - stability: default     # settings of task=stability
   - override hydra/launcher: local
   - _self_
 
 task: mission            # mission | stability
 # --- the keys people sweep most; the mission configs interpolate them -------------
 rudder: 25.0             # rudder angle of the spiral mission [deg]
-glide_angle_deg: 25.0    # glide angle magnitude [deg] (dives at -glide_angle_deg)
-speed: 0.3               # glide speed through water [m/s]
+glide_angle_deg: ${glider.nominal.glide_angle_deg}  # glide angle magnitude [deg] (dives at -glide_angle_deg); default: the glider's nominal (slocum: 25, the seed's)
+speed: ${glider.nominal.speed}                      # glide speed through water [m/s]; default: the glider's nominal (slocum: 0.3)
 rp2: 0.02                # lateral moving-mass offset of the roll-turn mission [m]
 cycles: 4                # sawtooth legs (half-cycles)
 # --- outputs ----------------------------------------------------------------------
-dt_out: 1.0              # output interval of the time series [s]
+dt_out: null             # override the mission's output interval [s] (null: the mission's dt_out)
 resume: false            # skip jobs whose results are complete (re-run a sweep into its dir)
 glider_file: null        # a user's glider YAML (python -m auglab glider=/path/my.yaml sets it)
 viz:

@@ -39,7 +39,7 @@ def test_the_readme_command_runs_a_parallel_sweep(tmp_path):
     df = pd.read_parquet(sweep / "summary.parquet")
     assert sorted(df["rudder"]) == [15.0, 25.0]
     assert (df["status"] == "ok").all()
-    radius = [c for c in df.columns if "radius" in c and "fit" in c][0]
+    radius = "measured_radius_m"  # the circle fit of the horizontal track
     r15, r25 = (float(df.loc[df.rudder == r, radius].iloc[0]) for r in (15.0, 25.0))
     assert r25 < r15, "a larger rudder angle must turn tighter"
     # readable as a pyarrow dataset too, and the time series carries its units
@@ -66,7 +66,7 @@ def test_a_failing_job_does_not_take_down_the_sweep(tmp_path):
     df = pd.read_parquet(sweep / "summary.parquet").set_index("glide_angle_deg")
     assert df.loc[25.0, "status"] == "ok"
     assert df.loc[3.0, "status"] == "failed"
-    assert "admissible glide angles" in df.loc[3.0, "message"]
+    assert "glide_angle_deg = 3.0" in df.loc[3.0, "message"]  # names the field and the value
     ok_dir = sweep / df.loc[25.0, "job_dir"]
     assert (ok_dir / "timeseries.parquet").is_file()
 
@@ -135,3 +135,18 @@ def test_report_command(tmp_path):
     assert md.count("\n| ") >= 3  # header + 2 rows
     csv = pd.read_csv(sweep / "report.csv")
     assert len(csv) == 2
+
+
+def test_the_same_mission_on_every_design_and_the_comparison(tmp_path):
+    """Issue #7: the sawtooth on all four designs (scaled to each depth rating), then the report."""
+    auglab(["-m", "glider=slocum,rogue,seaglider,spray", "mission=sawtooth", *FAST], tmp_path)
+    (sweep,) = sweep_dirs(tmp_path)
+    df = pd.read_parquet(sweep / "summary.parquet")
+    assert sorted(df["glider"]) == ["rogue", "seaglider", "slocum", "spray"]
+    assert (df["status"] == "ok").all(), df[["glider", "message"]]
+    rogue = df[df.glider == "rogue"].iloc[0]
+    assert rogue["mission.max_depth"] <= 0.8 * 5.0  # ROGUE is a 5 m tank vehicle
+    from auglab.compare import comparison_report
+    rep = comparison_report(["slocum", "rogue", "seaglider", "spray"], tmp_path / "cmp", summary=sweep)
+    assert len(rep.table) == 4 and (rep.table.mission_status == "ok").all()
+    assert (tmp_path / "cmp" / "comparison.md").is_file()

@@ -40,7 +40,10 @@ are limited by the same actuator limits and ranges.  Anything outside a limit
 is clipped *and* recorded as a ``saturation`` event.  A field left ``None``
 keeps the channel's previous command.  ``outputs`` carries controller
 internals (errors, integrator states, raw PID outputs) that are logged in the
-time series as ``ctl_<name>`` columns.
+time series as ``ctl_<name>`` columns; the names of the first sample fix the
+columns, so a controller should report the same names at every sample.  An
+output named ``<name>_saturated`` (0/1) is recorded as a saturation event when
+it turns on.
 
 The mission issues a baseline command (the trim ``rp1``/``mb`` of the leg and
 the mission's own ``rudder_deg``/``rp2``); the controller's command overrides
@@ -50,7 +53,7 @@ trim in place.  Controllers are composed with :class:`Composite`.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field
 from typing import Mapping, Protocol, runtime_checkable
 
 import numpy as np
@@ -101,28 +104,31 @@ class Command:
     outputs: Mapping[str, float] = field(default_factory=dict)
 
     def __post_init__(self):
+        for name in _FIELDS:
+            v = getattr(self, name)
+            if v is not None and not math.isfinite(v):
+                raise ConfigError(f"command.{name}", v, "must be a finite number")
         for target, rate in CHANNELS:
             if rate and getattr(self, target) is not None and getattr(self, rate) is not None:
                 raise ConfigError(f"command.{target}", getattr(self, target),
                                   f"a channel takes a target or a rate ({rate}), not both")
-        for f in fields(self):
-            v = getattr(self, f.name)
-            if f.name != "outputs" and v is not None and not math.isfinite(float(v)):
-                raise ConfigError(f"command.{f.name}", v, "must be a finite number")
+
+
+_FIELDS = ("rp1", "rp2", "mb", "rudder_deg", "wp1", "wp2", "mb_dot")
 
 
 def merge(base: Command, over: Command) -> Command:
     """``base`` with every channel that ``over`` sets replaced (target or rate)."""
-    changes = {}
+    v = {name: getattr(base, name) for name in _FIELDS}
     for target, rate in CHANNELS:
         t_over = getattr(over, target)
         r_over = getattr(over, rate) if rate else None
         if t_over is not None or r_over is not None:
-            changes[target] = t_over
+            v[target] = t_over
             if rate:
-                changes[rate] = r_over
-    outputs = {**base.outputs, **over.outputs}
-    return replace(base, **changes, outputs=outputs)
+                v[rate] = r_over
+    outputs = {**base.outputs, **over.outputs} if over.outputs else base.outputs
+    return Command(**v, outputs=outputs)
 
 
 @runtime_checkable
@@ -141,13 +147,20 @@ def wrap_angle(a: float) -> float:
 
 
 def measure(t: float, x: np.ndarray, heading_ref: float | None = None) -> Measurement:
-    """The Measurement of state ``x`` at time ``t`` (noise-free sensors)."""
-    from auglab.model import layout as L
-    from auglab.simulation import derived_outputs
-    d = derived_outputs(np.asarray(x, dtype=float)[None, :])
-    return Measurement(t=float(t), depth=float(x[L.IB + 2]), pitch=float(d["theta"][0]),
-                       roll=float(d["phi"][0]), heading=float(d["psi"][0]),
-                       speed=float(d["speed"][0]), x=float(x[L.IB]), y=float(x[L.IB + 1]),
+    """The Measurement of state ``x`` at time ``t`` (noise-free sensors).
+
+    Euler angles (ZYX) and speed as ``auglab.simulation.derived_outputs``,
+    computed with scalar math (this runs at every controller sample).
+    """
+    a, b, c, d = x[0], x[1], x[2], x[3]
+    n = math.sqrt(a * a + b * b + c * c + d * d)
+    a, b, c, d = a / n, b / n, c / n, d / n
+    phi = math.atan2(2 * (c * d + a * b), a * a - b * b - c * c + d * d)
+    theta = math.asin(min(max(-2 * (b * d - a * c), -1.0), 1.0))
+    psi = math.atan2(2 * (b * c + a * d), a * a + b * b - c * c - d * d)
+    speed = math.sqrt(x[10] * x[10] + x[11] * x[11] + x[12] * x[12])
+    return Measurement(t=float(t), depth=float(x[6]), pitch=theta, roll=phi, heading=psi,
+                       speed=speed, x=float(x[4]), y=float(x[5]),
                        state=np.array(x, dtype=float), heading_ref=heading_ref)
 
 
@@ -165,6 +178,10 @@ class Composite:
 
     def __post_init__(self):
         self.period = min((p.period for p in self.parts), default=math.inf)
+
+    @property
+    def uses_heading_ref(self) -> bool:
+        return any(getattr(p, "uses_heading_ref", False) for p in self.parts)
 
     def reset(self, glider, trim) -> None:
         for p in self.parts:

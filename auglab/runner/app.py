@@ -21,6 +21,8 @@ def task_function(cfg) -> dict:
 
     from auglab.runner.job import run_job
 
+    from auglab.runner.resolvers import register_resolvers
+    register_resolvers()
     hc = HydraConfig.get()
     out = Path(hc.runtime.output_dir)
     overrides = list(hc.overrides.task)

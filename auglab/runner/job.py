@@ -84,8 +84,11 @@ class _BoundsCheck:
         self.max_depth = max_depth
         self.max_speed = max_speed
 
+    STATE = ("t", "x", "y", "z", "phi", "theta", "psi", "v1", "v2", "v3", "Omega1", "Omega2",
+             "Omega3", "rp1", "rp2", "rp3", "mb", "delta", "speed")
+
     def __call__(self, df: pd.DataFrame) -> None:
-        num = df.select_dtypes("number")
+        num = df[[c for c in self.STATE if c in df.columns]]
         if not np.isfinite(num.to_numpy()).all():
             bad = [c for c in num.columns if not np.isfinite(num[c]).all()][0]
             raise SimulationError(f"state out of bounds: {bad} is not finite near t = {df.t.iloc[0]:.6g} s")

@@ -31,8 +31,11 @@ class GliderMesh:
     """Hull and wings fixed to the body; the rudder blade turns about ``rudder_hinge``.
 
     ``rudder`` vertices are relative to the hinge point ``rudder_hinge`` (body
-    frame, m); turning the blade by the rudder angle delta is a rotation about
-    the body z axis through the hinge (right-hand rule about z down).
+    frame, m); the blade at rudder angle delta is the blade rotated by
+    ``blade_rotation(delta)`` = -delta about the body z axis through the hinge:
+    for delta > 0 the trailing edge swings to starboard (+y), the deflection
+    that yaws the nose to starboard (Omega_3 > 0), which is what the model's
+    rudder terms do for delta > 0 (K_MY_delta > 0 in M_DL3, seed section 4.4.1).
     """
     hull: Part
     wings: Part
@@ -40,6 +43,16 @@ class GliderMesh:
     rudder_hinge: np.ndarray
     length: float
     radius: float
+
+
+def signed_volume(v: np.ndarray, tri: np.ndarray) -> float:
+    """Enclosed volume of a closed triangle mesh [m^3]; positive when the faces point outward."""
+    return float(np.einsum("ij,ij->i", v[tri[:, 0]], np.cross(v[tri[:, 1]], v[tri[:, 2]])).sum() / 6)
+
+
+def _outward(v: np.ndarray, tri: np.ndarray) -> np.ndarray:
+    """The triangles of a consistently oriented closed mesh, flipped if they face inward."""
+    return tri if signed_volume(v, tri) >= 0 else tri[:, ::-1].copy()
 
 
 def _vertex_normals(v: np.ndarray, tri: np.ndarray) -> np.ndarray:
@@ -76,23 +89,36 @@ def hull_profile(length: float, radius: float, n: int = 24) -> tuple[np.ndarray,
 
 
 def _revolve(x: np.ndarray, r: np.ndarray, m: int = 32) -> tuple[np.ndarray, np.ndarray]:
-    """Surface of revolution about the body x axis; the tail end is closed by a flat cap."""
+    """Closed surface of revolution about the body x axis (outward normals).
+
+    Stations run from the tail (x[0], closed by a flat cap) to the nose; a last
+    station of zero radius becomes a single apex vertex.
+    """
+    apex = r[-1] <= 1e-9 * max(r.max(), 1e-300)
+    xs, rs = (x[:-1], r[:-1]) if apex else (x, r)
     phi = np.linspace(0.0, 2 * np.pi, m, endpoint=False)
     ring = np.stack([np.cos(phi), np.sin(phi)], axis=1)
     verts = [np.column_stack([np.full(m, xi), ri * ring[:, 0], ri * ring[:, 1]])
-             for xi, ri in zip(x, r)]
-    v = np.vstack(verts + [[[x[0], 0.0, 0.0]]])
+             for xi, ri in zip(xs, rs)]
+    k = len(xs)
+    cap = k * m
+    verts.append([[x[0], 0.0, 0.0]])
+    if apex:
+        verts.append([[x[-1], 0.0, 0.0]])
+    v = np.vstack(verts)
     tris = []
-    k = len(x)
     for i in range(k - 1):
         a0, b0 = i * m, (i + 1) * m
         for j in range(m):
             j1 = (j + 1) % m
-            tris.append((a0 + j, b0 + j, b0 + j1))
-            tris.append((a0 + j, b0 + j1, a0 + j1))
-    cap = len(v) - 1
+            tris.append((a0 + j, b0 + j1, b0 + j))
+            tris.append((a0 + j, a0 + j1, b0 + j1))
     for j in range(m):
         tris.append((cap, (j + 1) % m, j))
+    if apex:
+        a0 = (k - 1) * m
+        for j in range(m):
+            tris.append((a0 + j, a0 + (j + 1) % m, cap + 1))
     return v, np.asarray(tris, dtype=np.uint32)
 
 
@@ -120,9 +146,11 @@ def glider_mesh(length: float, radius: float) -> GliderMesh:
         from auglab.errors import ConfigError
         raise ConfigError("glider.geometry", (L, R), "length > radius > 0 [m]")
     hv, ht = _revolve(*hull_profile(L, R))
+    ht = _outward(hv, ht)
     hull = Part(hv, ht, HULL_RGBA, _vertex_normals(hv, ht))
 
-    # Swept wings at 60 % aft of the centre: span 0.33 L per side, root chord 0.16 L.
+    # Swept wings, root leading edge 5 % of L aft of the centre: span 0.33 L per side,
+    # root chord 0.16 L.
     x_root = -0.05 * L
     chord, span, sweep = 0.16 * L, 0.33 * L, 0.18 * L
     wv, wt = [], []
@@ -134,7 +162,7 @@ def glider_mesh(length: float, radius: float) -> GliderMesh:
         if side < 0:
             outline = outline[::-1]
         v, t = _plate(outline, 2, 0.01 * L)
-        wt.append(t + sum(len(a) for a in wv))
+        wt.append(_outward(v, t) + sum(len(a) for a in wv))
         wv.append(v)
     wv, wt = np.vstack(wv), np.vstack(wt)
     wings = Part(wv, wt, WING_RGBA, _vertex_normals(wv, wt))
@@ -144,5 +172,38 @@ def glider_mesh(length: float, radius: float) -> GliderMesh:
     h, c = 1.6 * R, 0.09 * L
     outline = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, -h], [-0.7 * c, 0.0, -h], [-c, 0.0, 0.0]])
     rv, rt = _plate(outline, 1, 0.008 * L)
+    rt = _outward(rv, rt)
     rudder = Part(rv, rt, RUDDER_RGBA, _vertex_normals(rv, rt))
     return GliderMesh(hull, wings, rudder, hinge, L, R)
+
+
+def blade_rotation(delta):
+    """Rotation angle [rad] of the rudder blade about the body z axis for rudder angle delta [rad]."""
+    return -np.asarray(delta, dtype=float)
+
+
+def rotation_matrix(q) -> np.ndarray:
+    """Rotation matrix (body -> inertial) of a scalar-first quaternion (q0, q1, q2, q3), normalised."""
+    a, b, c, d = np.asarray(q, dtype=float) / np.linalg.norm(q)
+    return np.array([[a * a + b * b - c * c - d * d, 2 * (b * c - a * d), 2 * (b * d + a * c)],
+                     [2 * (b * c + a * d), a * a - b * b + c * c - d * d, 2 * (c * d - a * b)],
+                     [2 * (b * d - a * c), 2 * (c * d + a * b), a * a - b * b - c * c + d * d]])
+
+
+def posed_parts(mesh: GliderMesh, position, quaternion, delta: float = 0.0, scale: float = 1.0):
+    """The parts' vertices in the inertial frame: [(vertices (n,3), triangles, rgba), ...].
+
+    ``position`` (x, y, z) [m], ``quaternion`` body -> inertial scalar first,
+    ``delta`` rudder angle [rad] (blade turned about the body z axis through
+    the hinge), ``scale`` drawing enlargement.
+    """
+    R = rotation_matrix(quaternion)
+    b = np.asarray(position, dtype=float)
+    a = blade_rotation(delta)
+    c, s = np.cos(a), np.sin(a)
+    Rz = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    out = []
+    for part, body in ((mesh.hull, mesh.hull.vertices), (mesh.wings, mesh.wings.vertices),
+                       (mesh.rudder, mesh.rudder.vertices @ Rz.T + mesh.rudder_hinge)):
+        out.append((b + scale * body @ R.T, part.triangles, part.rgba))
+    return out

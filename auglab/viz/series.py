@@ -24,6 +24,8 @@ class Series:
     unit   : display unit
     scale  : display value = scale * column value (``DEG`` for angles)
     wrap   : True for angles defined modulo 360 deg (heading)
+    ref    : for a command/reference column, the table column of the quantity it
+             commands (drawn with it), else None
     """
     key: str
     column: str
@@ -31,6 +33,7 @@ class Series:
     unit: str
     scale: float = 1.0
     wrap: bool = False
+    ref: str | None = None
 
     def values(self, df) -> np.ndarray:
         """The display values of this series from table ``df`` (float64 array)."""
@@ -43,7 +46,8 @@ class Series:
 
 
 # The time series every recording carries (issue 5): depth, pitch, roll,
-# heading, speed, alpha, beta, r_p1, r_p2, m_b, rudder.
+# heading, speed, alpha, beta, r_p1, r_p2, m_b, rudder; plus the glide angle
+# and the actuator inputs (moving-mass acceleration, pump rate).
 RECORDED = (
     Series("depth", "z", "depth z", "m"),
     Series("pitch", "theta", "pitch θ", "deg", DEG),
@@ -60,54 +64,116 @@ RECORDED = (
     Series("wp1", "wp1", "moving-mass accel. w_p1", "m/s²"),
     Series("wp2", "wp2", "moving-mass accel. w_p2", "m/s²"),
     Series("mb_dot", "mb_dot", "pump rate ṁ_b", "kg/s"),
-    Series("rudder_rate", "delta_dot", "rudder rate δ̇", "deg/s", DEG),
+)
+_BY_KEY = {s.key: s for s in RECORDED}
+
+# Groups of series sharing a unit, logged as one multi-series entity each and
+# shown in one plot: (group key, plot title, series keys).
+GROUPS = (
+    ("depth", "depth [m]", ("depth",)),
+    ("attitude", "pitch θ, roll φ [deg]", ("pitch", "roll")),
+    ("heading", "heading ψ [deg]", ("heading",)),
+    ("speed", "speed [m/s]", ("speed",)),
+    ("flow_angles", "α, β, glide angle ξ [deg]", ("alpha", "beta", "glide_angle")),
+    ("moving_mass", "moving mass r_p1, r_p2 [m]", ("rp1", "rp2")),
+    ("ballast", "ballast m_b [kg]", ("mb",)),
+    ("rudder", "rudder δ [deg]", ("rudder",)),
+    ("moving_mass_accel", "moving-mass acceleration w_p [m/s²]", ("wp1", "wp2")),
+    ("pump", "pump rate ṁ_b [kg/s]", ("mb_dot",)),
 )
 
-# SI units of the table columns for which angles are converted (radians).
-_ANGLE_UNITS = {"rad": ("deg", DEG), "rad/s": ("deg/s", DEG), "rad/s^2": ("deg/s²", DEG)}
+
+@dataclass(frozen=True)
+class Group:
+    """Series logged together (same rows, same unit): ``key``, plot ``title``, ``series``."""
+    key: str
+    title: str
+    series: tuple
+
+
+def run_groups(df) -> list[Group]:
+    """The groups of ``GROUPS`` present in ``df``; each command or reference column
+    (``command_series``) joins the group of the quantity it commands when the units
+    agree (``ref_theta`` with pitch), others get a group of their own."""
+    have = set(df.columns)
+    col_to_group = {}
+    groups = []
+    for key, title, keys in GROUPS:
+        ss = [_BY_KEY[k] for k in keys if _BY_KEY[k].column in have]
+        if ss:
+            groups.append([key, title, ss])
+            for s in ss:
+                col_to_group[s.column] = col_to_group[s.key] = groups[-1]
+    for c in command_series(df):
+        g = col_to_group.get(c.ref) if c.ref else None
+        if g is not None and c.unit == g[2][0].unit:
+            g[2].append(c)
+        else:
+            groups.append([c.key, f"{c.label} [{c.unit}]", [c]])
+    return [Group(k, t, tuple(ss)) for k, t, ss in groups]
+
+
+# Table units shown differently: angles in degrees, exponents as superscripts.
+_DISPLAY_UNITS = {"rad": ("deg", DEG), "rad/s": ("deg/s", DEG), "rad/s^2": ("deg/s²", DEG),
+                  "m/s^2": ("m/s²", 1.0)}
 _ANGLE_WORDS = ("theta", "phi", "psi", "heading", "pitch", "roll", "yaw", "delta", "rudder",
                 "alpha", "beta", "glide_angle", "angle")
-_KNOWN_UNITS = {s.column: s for s in RECORDED}
+# Commanded quantity -> table column (cmd_rudder_deg commands delta, ref_theta commands theta).
+_ALIASES = {"rudder": "delta", "heading": "psi", "pitch": "theta", "roll": "phi", "depth": "z",
+            "yaw": "psi"}
+COMMAND_PREFIXES = {"cmd_": "command", "ref_": "reference", "ctl_": "controller"}
+
+
+def display_unit(unit: str) -> tuple[str, float]:
+    """(display unit, scale) for a table unit: radians become degrees."""
+    return _DISPLAY_UNITS.get(unit, (unit, 1.0))
 
 
 def command_series(df) -> list[Series]:
-    """Series for the controller command/output columns of ``df`` (names ``cmd_*``).
+    """Series for the mission's command, reference and controller-output columns.
 
-    The unit comes from ``df.attrs["units"]`` when the mission stored it;
-    otherwise from the commanded quantity (``cmd_theta`` -> as ``theta``),
-    otherwise a name containing an angle word is taken as radians. Columns
-    that are not numeric are skipped.
+    Columns ``cmd_<q>`` (actuator commands), ``ref_<q>`` (references such as
+    ``ref_theta``) and ``ctl_<name>`` (controller outputs), numeric and not all
+    NaN. The unit comes from ``df.attrs["units"]`` (the missions store it);
+    without it: a ``_deg`` suffix means degrees, a commanded quantity of the table
+    (``cmd_theta``) has its unit, a name with an angle word is taken as radians.
+    ``ref`` is the commanded table column when there is one (``cmd_rudder_deg``
+    -> ``delta``, ``ref_psi`` -> ``psi``).
     """
     units = dict(df.attrs.get("units", {}) or {})
+    known = {s.column: s for s in RECORDED}
     out = []
     for col in df.columns:
-        if not str(col).startswith("cmd_"):
+        prefix = next((p for p in COMMAND_PREFIXES if str(col).startswith(p)), None)
+        if prefix is None:
             continue
-        if not np.issubdtype(np.asarray(df[col]).dtype, np.number):
+        v = np.asarray(df[col])
+        if not np.issubdtype(v.dtype, np.number) or not np.isfinite(v.astype(float)).any():
             continue
-        base = col[4:]
+        base = col[len(prefix):]
+        q = base[:-4] if base.endswith("_deg") else base
+        target = _ALIASES.get(q, q)
+        ref = target if target in df.columns and prefix != "ctl_" else None
         unit = units.get(col)
-        if unit is None and base in _KNOWN_UNITS:
-            known = _KNOWN_UNITS[base]
-            out.append(Series(col, col, f"command {base}", known.unit, known.scale, known.wrap))
-            continue
         if unit is None:
             if base.endswith("_deg"):
                 unit = "deg"
+            elif target in known:
+                k = known[target]
+                unit = "rad" if k.scale == DEG else k.unit
             elif any(w in base for w in _ANGLE_WORDS):
                 unit = "rad"
             else:
                 unit = "1"
-        disp, scale = _ANGLE_UNITS.get(unit, (unit, 1.0))
-        out.append(Series(col, col, f"command {base}", disp, scale,
-                          wrap=any(w in base for w in ("psi", "heading", "yaw"))))
+        disp, scale = display_unit(unit)
+        wrap = target == "psi" or any(w in base for w in ("psi", "heading", "yaw"))
+        out.append(Series(col, col, f"{COMMAND_PREFIXES[prefix]} {base}", disp, scale, wrap, ref))
     return out
 
 
 def run_series(df) -> list[Series]:
     """All series of ``RECORDED`` present in ``df`` plus its command columns."""
-    have = set(df.columns)
-    return [s for s in RECORDED if s.column in have] + command_series(df)
+    return [s for g in run_groups(df) for s in g.series]
 
 
 def break_wraps(y: np.ndarray, period: float = 360.0) -> np.ndarray:
@@ -123,11 +189,19 @@ def break_wraps(y: np.ndarray, period: float = 360.0) -> np.ndarray:
     return y
 
 
-def time_axis(t: np.ndarray) -> tuple[np.ndarray, str]:
-    """Time in a readable unit for plots: (values, unit) in s (< 2 h), h (< 5 days) or days."""
+def time_unit(t: np.ndarray) -> tuple[str, float]:
+    """A readable time unit for plots of times ``t`` [s]: ("s", 1) below 2 h, ("h", 3600)
+    below 5 days, else ("days", 86400)."""
     t = np.asarray(t, dtype=float)
     span = float(t[-1] - t[0]) if len(t) else 0.0
-    for unit, div, limit in (("s", 1.0, 2 * 3600.0), ("h", 3600.0, 5 * 86400.0)):
-        if span <= limit:
-            return t / div, unit
-    return t / 86400.0, "days"
+    if span <= 2 * 3600.0:
+        return "s", 1.0
+    if span <= 5 * 86400.0:
+        return "h", 3600.0
+    return "days", 86400.0
+
+
+def time_axis(t: np.ndarray) -> tuple[np.ndarray, str]:
+    """Times ``t`` [s] in the unit of ``time_unit``: (values, unit)."""
+    unit, div = time_unit(t)
+    return np.asarray(t, dtype=float) / div, unit

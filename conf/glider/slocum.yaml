@@ -4,7 +4,10 @@
 # Units: SI (kg, m, s); hydrodynamic coefficients multiply V^2 (and angles in radians).
 name: slocum
 description: Slocum-like benchmark glider of Graver (2005), as tabulated in the seed thesis
-depth_rating: 200.0          # [m]
+depth_rating: 1000.0         # [m]
+nominal: {glide_angle_deg: 25.0, speed: 0.3}   # the seed's desired glide
+lateral_coefficients: published
+rudder_coefficients: published
 geometry:
   length: 1.5                # [m]
   radius: 0.11               # [m]
@@ -48,7 +51,10 @@ actuators:
   rudder_rate_deg_s: 10.0    # rudder slew rate [deg/s]
 g: 9.81                      # [m/s^2]
 provenance:
-  depth_rating: "estimated: Slocum shallow (200 m) rating; only used to scale missions"
+  depth_rating: "estimated: the 1000 m rating of the deep Slocum G2/G3; the benchmark model itself has no depth limit (no compressibility)"
+  nominal: "published: seed section 4.2 (xi_d = 25 deg, V_d = 0.3 m/s)"
+  lateral_coefficients: "published: seed Table 4.3 (K_beta, K_MY, K_MR, K_q1, K_q3)"
+  rudder_coefficients: "published: seed section 4.4.1"
   geometry.length: "published: seed Table 4.2"
   geometry.radius: "published: seed Table 4.2"
   mass.m_h: "published: seed Table 4.2"
@@ -63,7 +69,7 @@ provenance:
   positions.r_w: "published: seed section 3.2 (m_w = 0, position irrelevant)"
   hydrodynamics.K_L0: "published: seed Table 4.3"
   hydrodynamics.K_L: "published: seed Table 4.3"
-  hydrodynamics.K_beta: "published: seed Table 4.3"
+  hydrodynamics.K_beta: "published: seed Table 4.3 (with the seed's SF = K_beta beta V^2 along the flow-frame y axis this positive value pushes along the sideslip; lateral stability comes from K_MY)"
   hydrodynamics.K_D0: "published: seed Table 4.3"
   hydrodynamics.K_D: "published: seed Table 4.3"
   hydrodynamics.K_M0: "published: seed Table 4.3"

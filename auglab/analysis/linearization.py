@@ -300,7 +300,7 @@ def _name(glider, equilibrium, kind, extra=""):
     else:
         core = (f"{glider.name} spiral {e.glide_angle_deg:.3g} deg {e.speed:.3g} m/s "
                 f"rudder {e.rudder_deg:g} deg")
-    return core + extra
+    return (core + extra).replace(".", "p")   # python-control forbids '.' in system names
 
 
 def linearize(glider, equilibrium, *, actuators: str = "held", keep=(), outputs=None,

@@ -1,0 +1,135 @@
+"""The stability task: ``python -m auglab task=stability glider=slocum`` (or from Python).
+
+``run_stability_task(glider, cfg, out_dir)`` writes into ``out_dir``
+
+* ``modes.parquet``      poles, damping and mode labels of the nominal glide (actuators held)
+* ``glide_atlas.parquet`` / ``glide_atlas.png``    least-damped pole over glide angle x speed
+* ``spiral_atlas.parquet`` / ``spiral_atlas.png``  least-damped pole over rudder x rp2
+* ``lqr_vs_pid.md``      LQR vs PID pitch under the same pitch disturbance
+
+and returns a flat summary row.  ``cfg`` is the ``stability`` config mapping
+(``conf/stability/default.yaml``); missing keys take the values of that file.
+"""
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+
+from auglab.errors import ConfigError
+
+
+def default_config() -> dict:
+    """The shipped ``conf/stability/default.yaml`` as a dict."""
+    import yaml
+
+    from auglab.glider import config_dir
+    return yaml.safe_load((config_dir() / "stability" / "default.yaml").read_text())
+
+
+def controller_config(name: str) -> dict:
+    """A shipped controller config ``conf/controller/<name>.yaml`` as a dict."""
+    import yaml
+
+    from auglab.glider import config_dir
+    path = config_dir() / "controller" / f"{name}.yaml"
+    if not path.exists():
+        raise ConfigError("controller", name, f"no config {path}")
+    return yaml.safe_load(path.read_text())
+
+
+def _merge(base: dict, over) -> dict:
+    out = copy.deepcopy(base)
+    for k in over:
+        v = over[k]
+        if k not in out:
+            raise ConfigError(f"stability.{k}", v, f"unknown key; known: {sorted(out)}")
+        if isinstance(out[k], dict):
+            if not hasattr(v, "keys"):
+                raise ConfigError(f"stability.{k}", v, "must be a mapping")
+            for kk in v:
+                if kk not in out[k]:
+                    raise ConfigError(f"stability.{k}.{kk}", v[kk], f"unknown key; known: {sorted(out[k])}")
+                out[k][kk] = v[kk]
+        else:
+            out[k] = v
+    return out
+
+
+def run_stability_task(glider, cfg, out_dir) -> dict:
+    """Run the stability analysis of ``glider`` into ``out_dir``; return the summary row."""
+    import math
+
+    import numpy as np
+
+    from auglab.analysis.atlas import (glide_angle_grid, glide_atlas, plot_glide_atlas,
+                                       plot_spiral_atlas, spiral_atlas, write_table)
+    from auglab.analysis.compare import compare_controllers, markdown_report
+    from auglab.analysis.linearization import linearize, planar_subsystem
+    from auglab.analysis.modes import controllability, mode_table, observability, verdict
+    from auglab.controllers import make_controller
+    from auglab.equilibria import steady_glide
+
+    c = _merge(default_config(), cfg or {})
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    nom = c["nominal"]
+    eq = steady_glide(glider, float(nom["glide_angle_deg"]), float(nom["speed"]))
+    sys = linearize(glider, eq)
+    modes = mode_table(sys, glider)
+    write_table(modes, out / "modes.parquet")
+    planar = planar_subsystem(glider, eq, outputs=("depth", "pitch", "speed"))
+    ctrb = controllability(planar_subsystem(glider, eq), glider)
+    obsv = observability(planar, glider)
+
+    a = c["atlas"]
+    angles = glide_angle_grid(glider, int(a["n_angles"]), float(a["margin_deg"]),
+                              float(a["steep_limit_deg"]))
+    atlas = glide_atlas(glider, angles, [float(v) for v in a["speeds"]])
+    write_table(atlas, out / "glide_atlas.parquet")
+    plot_glide_atlas(atlas, glider, out / "glide_atlas.png")
+
+    s = c["spiral"]
+    spir = spiral_atlas(glider, float(s["glide_angle_deg"]), float(s["speed"]),
+                        [float(d) for d in s["rudder_deg"]], [float(r) for r in s["rp2"]])
+    write_table(spir, out / "spiral_atlas.parquet")
+    plot_spiral_atlas(spir, glider, out / "spiral_atlas.png")
+
+    cmp = c["comparison"]
+    ctls = {"lqr": make_controller(controller_config("lqr")),
+            "pid_pitch": make_controller(_pid_config()),
+            "open_loop": make_controller({"kind": "open_loop"})}
+    table, _ = compare_controllers(glider, eq, ctls, pitch_deg=float(cmp["pitch_disturbance_deg"]),
+                                   duration=float(cmp["duration"]), band_deg=float(cmp["band_deg"]))
+    markdown_report(table, out / "lqr_vs_pid.md")
+
+    slow = modes.iloc[0]
+    lqr_row = table[table.controller == "lqr"].iloc[0]
+    pid_row = table[table.controller == "pid_pitch"].iloc[0]
+    # {speed [m/s]: [glide angles where the least-damped pole crosses zero, deg]}
+    lost = {f"{v:g}": [round(x, 2) for x in xs] for v, xs in atlas.attrs["stability_lost_deg"].items()}
+    return {
+        "verdict": verdict(sys), "n_states": int(sys.nstates),
+        "dropped_states": ", ".join(sys.dropped_states),
+        "slowest_pole_re": float(slow.pole_re), "slowest_pole_im": float(abs(slow.pole_im)),
+        "slowest_mode": str(slow.label),
+        "planar_controllable": bool(ctrb["controllable"]),
+        "planar_observable_depth_pitch_speed": bool(obsv["observable"]),
+        "atlas_points": int(len(atlas)), "atlas_unstable_points": int((atlas.n_unstable > 0).sum()),
+        "atlas_max_re": float(np.nanmax(atlas.max_re)),
+        "stability_lost_deg": lost,
+        "spiral_points": int(spir.converged.sum()),
+        "spiral_unstable_points": int((spir.get("n_unstable", 0) > 0).sum()),
+        "lqr_settling_time_s": float(lqr_row.settling_time),
+        "pid_settling_time_s": float(pid_row.settling_time),
+        "lqr_overshoot_pct": float(lqr_row.overshoot_pct),
+        "pid_overshoot_pct": float(pid_row.overshoot_pct),
+        "sim_time_s": float(cmp["duration"]) * len(ctls) if math.isfinite(float(cmp["duration"])) else 0.0,
+    }
+
+
+def _pid_config() -> dict:
+    """The shipped pid_pitch config if there is one, else the seed's gains (the defaults)."""
+    try:
+        return controller_config("pid_pitch")
+    except ConfigError:
+        return {"kind": "pid_pitch"}

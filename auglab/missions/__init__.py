@@ -1,0 +1,98 @@
+"""Missions: scenarios a glider pilot would recognise, flown with a controller.
+
+``run_mission(glider, mission, controller=None, *, dt_out=None, timeseries_sink=None)``
+flies one mission and returns a :class:`MissionResult`:
+
+* ``timeseries`` - DataFrame, one row every ``dt_out`` s: the columns of
+  ``auglab.simulation.simulate`` (t, x, y, z, phi, theta, psi, v1..v3,
+  Omega1..3, rp1..3, rp1_dot..rp3_dot, mb, delta, q0..q3, alpha, beta, speed,
+  glide_angle, x_dot, y_dot, z_dot, wp1..wp3, wb1..wb3, ww1..ww3, mb_dot,
+  delta_dot), the commands (cmd_rp1, cmd_rp2 [m], cmd_mb [kg],
+  cmd_rudder_deg [deg], cmd_wp1, cmd_wp2 [m/s^2], cmd_mb_dot [kg/s]; NaN when
+  the channel takes the other kind of command), the controller outputs
+  (``ctl_<name>``) and leg, target_wp, ref_theta, ref_psi [rad].  Units in
+  ``timeseries.attrs["units"]``.  With ``timeseries_sink`` the blocks go to the
+  sink as they are produced and ``timeseries`` keeps only the columns the
+  summary needs (``engine.METRIC_COLUMNS``).
+* ``events`` - DataFrame (t, kind, detail); kinds: start, inflection,
+  waypoint, saturation, end (its detail is the end reason).
+* ``summary`` - dict of scalars, units in the key names (``_m``, ``_s``,
+  ``_deg``, ``_m_s``, ``_deg_s``, ``_kg``).
+* ``tables`` - per-leg / per-waypoint DataFrames (``legs``, ``waypoints``).
+
+``mission`` is a spec (``auglab.missions.specs``) or a mapping with ``kind`` in
+:data:`MISSIONS`; ``controller`` an object (``auglab.controllers.base``), a
+mapping with ``kind`` (``auglab.controllers.REGISTRY``) or None (open loop,
+or both PID loops for a waypoint mission).  Everything is checked before the
+first integration step; errors are ConfigError naming the field.
+"""
+from __future__ import annotations
+
+import importlib
+import math
+from dataclasses import asdict, dataclass, field, replace
+
+import pandas as pd
+
+from auglab.errors import ConfigError
+from auglab.missions.specs import RollTurn, Sawtooth, Spiral, Waypoint, kind_of, \
+    spec_from_mapping
+
+#: mission kind -> "module:function" flying it: function(glider, spec, controller, dt_out, sink)
+MISSIONS = {
+    "sawtooth": "auglab.missions.runners:run_sawtooth",
+    "spiral": "auglab.missions.runners:run_spiral",
+    "rollturn": "auglab.missions.runners:run_spiral",
+    "waypoint": "auglab.missions.runners:run_waypoint",
+}
+
+__all__ = ["run_mission", "MissionResult", "MISSIONS", "Sawtooth", "Spiral", "RollTurn",
+           "Waypoint", "spec_from_mapping"]
+
+
+@dataclass
+class MissionResult:
+    """What a mission returns (see the package docstring)."""
+    kind: str
+    spec: object
+    timeseries: pd.DataFrame
+    events: pd.DataFrame
+    summary: dict
+    tables: dict = field(default_factory=dict)
+
+    def spec_dict(self) -> dict:
+        return {"kind": self.kind, **asdict(self.spec)}
+
+
+def run_mission(glider, mission, controller=None, *, dt_out: float | None = None,
+                timeseries_sink=None) -> MissionResult:
+    """Fly ``mission`` with ``controller`` on ``glider`` (a Glider or a name)."""
+    from auglab.controllers import make_controller
+    from auglab.glider import load_glider
+    if isinstance(glider, (str, dict)) or not hasattr(glider, "actuators"):
+        glider = load_glider(glider)
+    spec = spec_from_mapping(mission)
+    kind = kind_of(spec)
+    _check_glider_supports(glider, spec, kind)
+    if dt_out is not None:
+        if not (isinstance(dt_out, (int, float)) and math.isfinite(dt_out) and dt_out > 0):
+            raise ConfigError("dt_out", dt_out, "must be a finite interval > 0 s")
+        spec = replace(spec, dt_out=float(dt_out))
+    if controller is None and kind == "waypoint":
+        controller = {"kind": "pid_pitch_heading"}
+    ctl = make_controller(controller)
+    mod, fn = MISSIONS[kind].split(":")
+    return getattr(importlib.import_module(mod), fn)(glider, spec, ctl, timeseries_sink)
+
+
+def _check_glider_supports(glider, spec, kind: str) -> None:
+    """Refuse 3-D missions for gliders whose lateral (or rudder) coefficients are unknown."""
+    from auglab.design.library import require_lateral
+    if kind in ("spiral", "rollturn", "waypoint"):
+        require_lateral(glider, f"the {kind} mission")
+    rudder = float(getattr(spec, "rudder_deg", 0.0) or 0.0)
+    if (rudder != 0.0 or kind == "waypoint") and glider.rudder_coefficients in ("no_rudder", "unknown"):
+        raise ConfigError(f"glider[{glider.name}].rudder_coefficients", glider.rudder_coefficients,
+                          f"the {kind} mission steers with the rudder; this glider has "
+                          f"{'no rudder' if glider.rudder_coefficients == 'no_rudder' else 'unknown rudder coefficients'}"
+                          " (turn it by roll: mission=rollturn)")

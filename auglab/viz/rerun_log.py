@@ -1,0 +1,393 @@
+"""rerun recordings of a run (``trajectory.rrd``): 3-D scene, posed glider, time series, events.
+
+Everything is logged in bulk with ``send_columns`` (one call per entity, not
+one per sample) into an explicit ``rerun.RecordingStream`` that writes to a
+file: no viewer, no network, no global recording state.
+
+Entity layout (``root`` is ``""`` for a single run, ``jobs/<job>`` in a sweep):
+
+    <root>/world                     ViewCoordinates RIGHT_HAND_Z_DOWN (x, y, z = model frame,
+                                     z down: the 3-D view shows the surface on top)
+    <root>/world/track               LineStrips3D, all samples (static)
+    <root>/world/surface, /seabed    Mesh3D planes at z = 0 and z = seabed depth (static)
+    <root>/world/waypoints           Points3D at the surface + vertical lines (static)
+    <root>/world/event_marks         Points3D where events happened (static)
+    <root>/world/glider              Transform3D (position, attitude quaternion) per sample
+    <root>/world/glider/body         static scale (the drawing may be enlarged, see ``mesh_scale``)
+    <root>/world/glider/body/hull, /wings, /rudder/blade   Mesh3D; blade turned by delta per sample
+    <root>/timeseries/<group>        Scalars per sample, one per series of the group (same unit;
+                                     ``auglab.viz.series.GROUPS``: depth, attitude = [pitch, roll],
+                                     heading, speed, flow_angles = [alpha, beta, glide angle],
+                                     moving_mass = [r_p1, r_p2], ballast, rudder, ...); a command
+                                     column cmd_<q> joins the group of q. Angles in degrees.
+    <root>/events                    TextLog at the event times
+    <root>/info                      TextDocument (glider, mission, drawing scale)
+
+Timeline: ``sim_time`` (duration, simulated seconds).
+"""
+from __future__ import annotations
+
+import uuid
+from pathlib import Path
+
+import numpy as np
+
+from auglab.viz.series import GROUPS, RECORDED, run_groups
+
+TIMELINE = "sim_time"
+RECORDING_NAME = "trajectory.rrd"
+APP_ID = "auglab"
+
+SURFACE_RGBA = (40, 120, 220, 90)
+SEABED_RGBA = (150, 120, 80, 160)
+TRACK_RGBA = (30, 90, 200, 255)
+WAYPOINT_RGBA = (230, 60, 30, 255)
+
+_SERIES_RGBA = {
+    "depth": (30, 90, 200, 255), "pitch": (220, 60, 30, 255), "roll": (40, 160, 60, 255),
+    "heading": (120, 60, 180, 255), "speed": (20, 20, 20, 255), "alpha": (230, 120, 0, 255),
+    "beta": (0, 150, 170, 255), "rp1": (200, 30, 120, 255), "rp2": (90, 90, 220, 255),
+    "mb": (110, 80, 40, 255), "rudder": (200, 30, 30, 255), "glide_angle": (120, 120, 120, 255),
+    "wp1": (200, 30, 120, 255), "wp2": (90, 90, 220, 255), "mb_dot": (110, 80, 40, 255),
+}
+_CMD_RGBA = (0, 0, 0, 255)
+
+
+# --------------------------------------------------------------------------- inputs
+def glider_geometry(meta: dict | None) -> tuple[float, float, str]:
+    """(length, radius, name) of the glider for the drawing, from ``meta``.
+
+    Accepted: ``meta["glider_length"]``/``["glider_radius"]`` (or ``length``/``radius``), or
+    ``meta["glider"]`` as a mapping with ``length``/``radius`` (or
+    ``geometry: {length, radius}``), or a glider name / Glider object, loaded
+    with ``auglab.load_glider``. Without any, the shipped default glider
+    (``slocum``) is drawn.
+    """
+    meta = meta or {}
+    g = meta.get("glider")
+    name = meta.get("glider_name")
+    L = meta.get("glider_length", meta.get("length"))
+    R = meta.get("glider_radius", meta.get("radius"))
+    if isinstance(g, dict):
+        geo = g.get("geometry", g)
+        L = geo.get("length", L)
+        R = geo.get("radius", R)
+        name = g.get("name", name)
+    elif hasattr(g, "length") and hasattr(g, "radius"):
+        L, R, name = g.length, g.radius, getattr(g, "name", name)
+    elif isinstance(g, str):
+        name = g
+    if L is None or R is None:
+        from auglab.glider import load_glider
+        gl = load_glider(name or "slocum")
+        L = gl.length if L is None else L
+        R = gl.radius if R is None else R
+        name = name or gl.name
+    return float(L), float(R), str(name or "glider")
+
+
+def _waypoints(meta: dict | None) -> np.ndarray:
+    wp = (meta or {}).get("waypoints")
+    if wp is None or len(wp) == 0:
+        return np.zeros((0, 2))
+    a = np.asarray(wp, dtype=float)
+    return a[:, :2].reshape(-1, 2)
+
+
+def _seabed(meta: dict | None) -> float | None:
+    meta = meta or {}
+    for k in ("seabed_depth", "seabed", "bottom_depth"):
+        if meta.get(k) is not None:
+            return float(meta[k])
+    return None
+
+
+def auto_mesh_scale(xyz: np.ndarray, length: float) -> float:
+    """Drawing scale of the glider: 1 for tracks up to 25 hull lengths, else track size / 25 L.
+
+    A 1.5 m hull on a kilometre-long track would be invisible; above that size the
+    drawing is enlarged (uniformly, so attitude is unchanged) and the factor is
+    recorded in ``<root>/info``.
+    """
+    if len(xyz) == 0:
+        return 1.0
+    extent = float(np.max(np.ptp(xyz, axis=0)))
+    return max(1.0, extent / (25.0 * length))
+
+
+def _plane(x0, x1, y0, y1, z) -> tuple[np.ndarray, np.ndarray]:
+    v = np.array([[x0, y0, z], [x1, y0, z], [x1, y1, z], [x0, y1, z]], dtype=float)
+    return v, np.array([[0, 1, 2], [0, 2, 3]], dtype=np.uint32)
+
+
+def _event_level(kind: str) -> str:
+    k = str(kind).lower()
+    if any(w in k for w in ("fail", "error", "diverg", "abort", "crash", "seabed")):
+        return "ERROR"
+    if any(w in k for w in ("satur", "limit", "warn", "timeout")):
+        return "WARN"
+    return "INFO"
+
+
+# --------------------------------------------------------------------------- logging
+def log_run(rec, timeseries, events=None, meta=None, *, root: str = "", mesh_scale="auto",
+            color=None, label: str | None = None, scene: bool = True,
+            max_rows: int | None = None) -> dict:
+    """Log one run into the open recording stream ``rec`` under entity path ``root``.
+
+    Parameters
+    ----------
+    rec : rerun.RecordingStream
+    timeseries : DataFrame of the run (``auglab.simulate`` columns, SI, radians)
+    events : DataFrame with columns t, kind, detail (or None)
+    meta : dict (glider geometry/name, mission kind, waypoints [[x, y], ...], seabed depth [m])
+    root : entity path prefix ("" or e.g. "jobs/rudder=15")
+    mesh_scale : "auto" (``auto_mesh_scale``) or a number (1 = true size)
+    color : RGBA of the track and of the series lines (sweeps colour jobs)
+    label : series name prefix shown in the plot legends (sweeps use the job name)
+    scene : also log the sea surface plane (a sweep logs one common plane instead)
+    max_rows : None (every sample, the default) or a bound on the samples logged: longer
+        runs are thinned to every k-th row (plus the last) to bound the file size
+        (about 230 bytes per sample); events are never thinned
+
+    Returns a dict with the entity paths written and the mesh scale used.
+    """
+    import rerun as rr
+
+    from auglab.errors import ConfigError
+
+    df = timeseries
+    n = len(df)
+    if n == 0:
+        raise ConfigError("timeseries", "0 rows", "a run with at least one sample")
+    if max_rows is not None:
+        if int(max_rows) < 2:
+            raise ConfigError("max_rows", max_rows, "None or an integer >= 2")
+        if n > max_rows:
+            k = int(np.ceil((n - 1) / (int(max_rows) - 1)))
+            idx = np.unique(np.r_[np.arange(0, n, k), n - 1])
+            df = df.iloc[idx]
+            n = len(df)
+    base = f"/{root.strip('/')}" if root.strip("/") else ""
+    t = np.asarray(df["t"], dtype=float)
+    times = [rr.TimeColumn(TIMELINE, duration=t)]
+    xyz = np.column_stack([np.asarray(df[c], dtype=float) for c in ("x", "y", "z")])
+    L, R, gname = glider_geometry(meta)
+    scale = auto_mesh_scale(xyz, L) if mesh_scale == "auto" else float(mesh_scale)
+    col = tuple(color) if color is not None else TRACK_RGBA
+    world = f"{base}/world"
+    paths = {"world": world, "mesh_scale": scale}
+
+    rec.log(world, rr.ViewCoordinates.RIGHT_HAND_Z_DOWN, static=True)
+    rec.log(f"{world}/track", rr.LineStrips3D([xyz], colors=[col], radii=[-1.5]), static=True)
+    paths["track"] = f"{world}/track"
+
+    wps = _waypoints(meta)
+    seabed = _seabed(meta)
+    lo = np.min(xyz[:, :2], axis=0)
+    hi = np.max(xyz[:, :2], axis=0)
+    if len(wps):
+        lo, hi = np.minimum(lo, wps.min(axis=0)), np.maximum(hi, wps.max(axis=0))
+    margin = max(0.1 * float(np.max(hi - lo)), 2.0 * L * scale)
+    lo, hi = lo - margin, hi + margin
+    if scene:
+        v, tri = _plane(lo[0], hi[0], lo[1], hi[1], 0.0)
+        rec.log(f"{world}/surface", rr.Mesh3D(vertex_positions=v, triangle_indices=tri,
+                                              albedo_factor=SURFACE_RGBA,
+                                              face_rendering=rr.components.MeshFaceRendering.DoubleSided),
+                static=True)
+    if seabed is not None:
+        v, tri = _plane(lo[0], hi[0], lo[1], hi[1], seabed)
+        rec.log(f"{world}/seabed", rr.Mesh3D(vertex_positions=v, triangle_indices=tri,
+                                             albedo_factor=SEABED_RGBA,
+                                             face_rendering=rr.components.MeshFaceRendering.DoubleSided),
+                static=True)
+        paths["seabed"] = f"{world}/seabed"
+    if len(wps):
+        p = np.column_stack([wps, np.zeros(len(wps))])
+        rec.log(f"{world}/waypoints", rr.Points3D(p, colors=[WAYPOINT_RGBA], radii=[-6.0],
+                                                  labels=[f"WP{i + 1}" for i in range(len(wps))]),
+                static=True)
+        z_bottom = seabed if seabed is not None else max(float(np.max(xyz[:, 2])), 1.0)
+        rec.log(f"{world}/waypoints/lines",
+                rr.LineStrips3D([[pi, [pi[0], pi[1], z_bottom]] for pi in p],
+                                colors=[WAYPOINT_RGBA], radii=[-1.0]), static=True)
+        paths["waypoints"] = f"{world}/waypoints"
+
+    # The glider: pose per sample; rerun quaternions are (x, y, z, w), ours scalar first.
+    q = np.column_stack([np.asarray(df[c], dtype=float) for c in ("q1", "q2", "q3", "q0")])
+    rec.send_columns(f"{world}/glider", indexes=times,
+                     columns=rr.Transform3D.columns(translation=xyz, quaternion=q))
+    paths["glider"] = f"{world}/glider"
+    _log_mesh(rec, f"{world}/glider/body", L, R, scale, df, times)
+
+    # Time series: one entity per group (series of one unit), one scalar per series and row.
+    groups = run_groups(df)
+    for grp in groups:
+        ent = f"{base}/timeseries/{grp.key}"
+        names = [f"{label} {s.key}" if label else s.title for s in grp.series]
+        if color is not None:
+            rgba = [col] * len(grp.series)
+        else:
+            rgba = [_SERIES_RGBA.get(s.key, _CMD_RGBA if s.key.startswith("cmd_") else
+                                     (80, 80, 80, 255)) for s in grp.series]
+        rec.log(ent, rr.SeriesLines(names=names, colors=rgba, widths=[1.5] * len(names)),
+                static=True)
+        vals = np.column_stack([s.values(df) for s in grp.series])
+        rec.send_columns(ent, indexes=times, columns=rr.Scalars.columns(scalars=vals))
+    paths["series"] = {s.key: (f"{base}/timeseries/{g.key}", i)
+                       for g in groups for i, s in enumerate(g.series)}
+    paths["groups"] = [g.key for g in groups]
+
+    # Events: log lines at their times and markers on the track.
+    if events is not None and len(events):
+        ev = events.sort_values("t")
+        te = np.asarray(ev["t"], dtype=float)
+        kinds = [str(k) for k in ev["kind"]]
+        details = ["" if d is None or (isinstance(d, float) and np.isnan(d)) else str(d)
+                   for d in (ev["detail"] if "detail" in ev else [""] * len(ev))]
+        text = [f"{k}: {d}" if d else k for k, d in zip(kinds, details)]
+        if label:
+            text = [f"[{label}] {s}" for s in text]
+        rec.send_columns(f"{base}/events", indexes=[rr.TimeColumn(TIMELINE, duration=te)],
+                         columns=rr.TextLog.columns(text=text, level=[_event_level(k) for k in kinds]))
+        pe = np.column_stack([np.interp(te, t, xyz[:, i]) for i in range(3)])
+        rec.log(f"{world}/event_marks",
+                rr.Points3D(pe, radii=[-4.0], colors=[(250, 160, 0, 255)],
+                            labels=kinds if len(kinds) <= 40 else None), static=True)
+        paths["events"] = f"{base}/events"
+
+    meta = meta or {}
+    info = [f"# {label or 'run'}", "", f"- glider: {gname} (length {L:g} m, radius {R:g} m)",
+            f"- drawing scale of the glider: x{scale:.3g}" + (" (true size)" if scale == 1 else
+                                                                " (enlarged to be visible)"),
+            f"- samples: {n}, simulated time {t[0]:g} .. {t[-1]:g} s",
+            "- frame: x, y horizontal, z down (depth); the surface plane is z = 0"]
+    for k in ("mission", "mission_kind", "kind"):
+        if meta.get(k) is not None:
+            info.insert(3, f"- mission: {meta[k]}")
+            break
+    if seabed is not None:
+        info.append(f"- seabed depth: {seabed:g} m")
+    rec.log(f"{base}/info", rr.TextDocument("\n".join(info), media_type="text/markdown"),
+            static=True)
+    return paths
+
+
+def _log_mesh(rec, body: str, L: float, R: float, scale: float, df, times) -> None:
+    """The glider drawing under ``body``, its rudder blade turned by delta per sample
+    (static when delta is constant)."""
+    import rerun as rr
+
+    from auglab.viz.mesh import blade_rotation, glider_mesh
+
+    m = glider_mesh(L, R)
+    rec.log(body, rr.Transform3D(scale=scale), static=True)
+    for name, part in (("hull", m.hull), ("wings", m.wings)):
+        rec.log(f"{body}/{name}", rr.Mesh3D(vertex_positions=part.vertices,
+                                            triangle_indices=part.triangles,
+                                            vertex_normals=part.normals,
+                                            albedo_factor=part.rgba), static=True)
+    rec.log(f"{body}/rudder", rr.Transform3D(translation=m.rudder_hinge), static=True)
+    blade = f"{body}/rudder/blade"
+    rec.log(blade, rr.Mesh3D(vertex_positions=m.rudder.vertices, triangle_indices=m.rudder.triangles,
+                             vertex_normals=m.rudder.normals, albedo_factor=m.rudder.rgba,
+                             face_rendering=rr.components.MeshFaceRendering.DoubleSided), static=True)
+    if "delta" in df:
+        a = blade_rotation(np.asarray(df["delta"], dtype=float))     # about body z, see mesh
+        if np.ptp(a) == 0.0:
+            rec.log(blade, rr.Transform3D(quaternion=[0.0, 0.0, np.sin(a[0] / 2), np.cos(a[0] / 2)]),
+                    static=True)
+        else:
+            qd = np.zeros((len(a), 4))
+            qd[:, 2] = np.sin(a / 2)
+            qd[:, 3] = np.cos(a / 2)
+            rec.send_columns(blade, indexes=times, columns=rr.Transform3D.columns(quaternion=qd))
+
+
+# --------------------------------------------------------------------------- layout
+def _timeseries_views(groups, prefixes):
+    """One TimeSeriesView per series group (``[(key, title)]``), overlaying all ``prefixes``."""
+    import rerun.blueprint as rrb
+
+    return [rrb.TimeSeriesView(name=title, origin="/",
+                               contents=[f"{p}/timeseries/{key}" for p in prefixes])
+            for key, title in groups]
+
+
+def blueprint(groups, *, prefixes=("",), scene_origin: str = "/world", title: str = "run",
+              events: bool = True, info: str = "/info"):
+    """Default layout: the 3-D view above tabs with the event log and the run notes on
+    the left, a grid of the time-series plots on the right, the ``sim_time`` timeline.
+
+    ``groups``: [(group key, plot title)] as from ``run_groups`` (one plot each);
+    ``prefixes``: the runs' entity roots (several in a sweep: the plots overlay them);
+    ``events``: whether any run has events; ``info``: the TextDocument entity shown.
+    """
+    import rerun.blueprint as rrb
+
+    contents = [f"{p}/world/**" for p in prefixes]
+    if scene_origin != "/world":
+        contents.append(f"{scene_origin}/surface")
+    view3d = rrb.Spatial3DView(name=f"3-D: {title} (z down, surface on top)",
+                               origin=scene_origin, contents=contents)
+    tabs = [rrb.TextDocumentView(name="about", origin=info, contents=[info])]
+    if events:
+        tabs.insert(0, rrb.TextLogView(name="events", origin="/",
+                                       contents=[f"{p}/events" for p in prefixes]))
+    plots = _timeseries_views(groups, prefixes)
+    right = rrb.Grid(*plots, grid_columns=2)
+    return rrb.Blueprint(
+        rrb.Horizontal(rrb.Vertical(view3d, rrb.Tabs(*tabs), row_shares=[3, 1]), right,
+                       column_shares=[1.1, 1]),
+        rrb.TimePanel(timeline=TIMELINE),
+        collapse_panels=False,
+    )
+
+
+def open_stream(path: Path, bp=None):
+    """A new file-backed RecordingStream (own recording id; no global state)."""
+    import rerun as rr
+
+    rec = rr.RecordingStream(APP_ID, recording_id=uuid.uuid4())
+    rec.save(str(path), default_blueprint=bp)
+    return rec
+
+
+def close_stream(rec) -> None:
+    """Flush everything to the file and detach the stream from it."""
+    rec.flush()
+    rec.disconnect()
+
+
+def _rrd_path(path, default_name: str) -> Path:
+    p = Path(path)
+    if p.suffix != ".rrd":
+        p = p / default_name
+    p.parent.mkdir(parents=True, exist_ok=True)
+    return p
+
+
+def write_recording(path, timeseries, events=None, meta=None, *, mesh_scale="auto",
+                    max_rows: int | None = None) -> Path:
+    """Write the rerun recording of one run; returns the ``.rrd`` path.
+
+    ``path`` is the run directory (the file is ``<path>/trajectory.rrd``) or a
+    file name ending in ``.rrd``. See the module docstring for the entity layout
+    and ``log_run`` for the arguments. No viewer is started and nothing goes to
+    the network; open the file with ``rerun <path>``.
+    """
+    out = _rrd_path(path, RECORDING_NAME)
+    groups = [(g.key, g.title) for g in run_groups(timeseries)]
+    title = str((meta or {}).get("name") or (meta or {}).get("mission") or "run")
+    has_events = events is not None and len(events) > 0
+    rec = open_stream(out, blueprint(groups, title=title, events=has_events))
+    try:
+        log_run(rec, timeseries, events, meta, mesh_scale=mesh_scale, max_rows=max_rows)
+    finally:
+        close_stream(rec)
+    return out
+
+
+__all__ = ["write_recording", "log_run", "blueprint", "glider_geometry", "auto_mesh_scale",
+           "TIMELINE", "RECORDED", "GROUPS"]

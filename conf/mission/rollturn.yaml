@@ -1,0 +1,14 @@
+# Roll-turn: the spiral with the moving mass displaced laterally (seed: r_p2 = 0.02 m), rudder 0.
+kind: rollturn
+rp2: ${rp2}               # lateral moving-mass offset [m]
+rudder_deg: 0.0           # [deg]
+glide_angle_deg: ${glide_angle_deg} # [deg]
+speed: ${speed}           # [m/s]
+duration: 2000.0          # [s]
+steady_after: 1000.0      # [s]
+max_depth: null           # [m]
+start_depth: 0.0          # [m]
+heading_deg: 0.0          # [deg]
+dt_out: 1.0               # [s]
+rtol: 1.0e-8
+atol: 1.0e-10

@@ -1,0 +1,233 @@
+"""The glider library (issue 7): every shipped design loads, flies its nominal glide, says
+where each number comes from, and a broken custom file fails with a named error."""
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from auglab import ConfigError, load_glider, shipped_gliders, steady_glide
+from auglab.design.library import read_info, rederive, require_lateral
+
+ROOT = Path(__file__).resolve().parents[1]
+GLIDER_DIR = ROOT / "conf" / "glider"
+SHIPPED = sorted(p.stem for p in GLIDER_DIR.glob("*.yaml"))
+SECTIONS = ("geometry", "mass", "positions", "hydrodynamics", "rudder", "actuators")
+TAGS = ("published:", "derived:", "estimated:")
+
+
+def raw(name):
+    return yaml.safe_load((GLIDER_DIR / f"{name}.yaml").read_text())
+
+
+def test_the_four_designs_are_shipped():
+    assert {"slocum", "rogue", "seaglider", "spray"} <= set(SHIPPED)
+    assert set(shipped_gliders()) == set(SHIPPED)
+
+
+# --------------------------------------------------------------------------- test 1
+@pytest.mark.parametrize("name", SHIPPED)
+def test_loads_and_flies_its_nominal_glide(name):
+    """Loads, validates, and the nominal glide (both directions) is an equilibrium of the
+    dynamics with its trim inside the actuator ranges."""
+    from auglab.equilibria import glide_state
+    from auglab.model import layout as L
+    from auglab.model.dynamics import rhs
+    from auglab.model.params import pack
+
+    g = load_glider(name)
+    info = read_info(g)
+    p = pack(g)
+    for sign in (-1.0, 1.0):
+        eq = steady_glide(g, sign * info.nominal_glide_angle_deg, info.nominal_speed)  # checks actuators
+        assert eq.speed == info.nominal_speed
+        x = glide_state(g, eq)
+        dx = np.empty(L.NX)
+        rhs(0.0, x, np.zeros(L.NU), p, dx, np.empty((9, 10)))
+        # constant body velocity and rates: the steady glide balances forces and moments
+        assert np.max(np.abs(dx[L.V])) < 1e-9 and np.max(np.abs(dx[L.OMEGA])) < 1e-9
+        # glide path angle of the inertial velocity equals the requested one
+        xdot, zdot = dx[L.B][0], dx[L.B][2]
+        assert math.degrees(math.atan2(-zdot, xdot)) == pytest.approx(eq.glide_angle_deg, abs=1e-7)
+
+
+@pytest.mark.parametrize("name", ["rogue", "seaglider", "spray"])
+def test_a_disturbed_nominal_glide_returns_to_the_computed_equilibrium(name):
+    from auglab import glide_state, simulate
+    g = load_glider(name)
+    info = read_info(g)
+    eq = steady_glide(g, -info.nominal_glide_angle_deg, info.nominal_speed)
+    x0 = glide_state(g, eq)
+    x0[10] *= 1.05                                      # 5 % surge disturbance
+    df = simulate(g, x0, 1500.0, dt_out=50.0, rtol=1e-8, atol=1e-10)
+    assert df.speed.iloc[-1] == pytest.approx(eq.speed, rel=1e-5)
+    assert math.degrees(df.theta.iloc[-1]) == pytest.approx(eq.pitch_deg, abs=1e-4)
+    assert abs(df.y.iloc[-1]) < 1e-6                    # stays in the vertical plane
+
+
+# --------------------------------------------------------------------------- test 2
+def _parameter_paths(d):
+    paths = [f"{sec}.{k}" for sec in SECTIONS for k in d[sec]]
+    paths += [k for k in ("depth_rating", "g", "nominal", "lateral_coefficients",
+                          "rudder_coefficients", "design_inputs") if k in d]
+    return paths
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_every_parameter_has_a_provenance(name):
+    d = raw(name)
+    prov = d["provenance"]
+    paths = _parameter_paths(d)
+    missing = [p for p in paths if p not in prov]
+    assert not missing, f"{name}: no provenance for {missing}"
+    stray = [p for p in prov if p not in paths]
+    assert not stray, f"{name}: provenance for unknown parameters {stray}"
+    for path, text in prov.items():
+        assert isinstance(text, str) and text.startswith(TAGS), (name, path, text)
+        tag, _, how = text.partition(":")
+        assert len(how.strip()) >= 8, f"{name}.{path}: '{tag}' needs a reference or a method"
+
+
+def test_provenance_tags_match_the_loader_view():
+    """The shipped files' provenance reaches the Glider (load_glider keeps it)."""
+    for name in SHIPPED:
+        g = load_glider(name)
+        assert g.provenance == raw(name)["provenance"]
+
+
+# --------------------------------------------------------------------------- published values
+def test_rogue_carries_the_published_openmauve_values():
+    """Graver (2005) ROGUE as carried in grande-dev/OpenMAUVe Glider_Lib/Vehicles/gliderROGUE.mo
+    (commit 0048b2a1): m_h 8.22 kg, m_mov 2.0 kg, nabla_0 11.22e-3 m^3 at rho_0 = 1000,
+    r_mov (0, 0, 0.04) m, X_udot 2.0 kg, Z_wdot 14.0 kg, I_11 = I_22 = I_33 = 0.1 kg m^2,
+    K_D0 18.0, K_D 109.0, K_L0 0, K_alpha 306.0, K_M0 0, K_M -36.5, saturation +/-0.1 m."""
+    g = load_glider("rogue")
+    assert (g.m_h, g.m_bar, g.m) == (8.22, 2.0, pytest.approx(1000 * 11.22e-3))
+    assert g.r_p[2] == 0.04
+    assert (g.m_f[0], g.m_f[2]) == (2.0, 14.0)
+    assert g.J == (0.1, 0.1, 0.1)
+    h = g.hydro
+    assert (h.K_D0, h.K_D, h.K_L0, h.K_L, h.K_M0, h.K_M) == (18.0, 109.0, 0.0, 306.0, 0.0, -36.5)
+    assert g.actuators.rp1_range == (-0.1, 0.1)
+    # neutral at the nominal ballast
+    assert g.m_h + g.m_bar + g.m_b + g.m_w == pytest.approx(g.m)
+
+
+def test_seaglider_coefficients_are_the_published_model_converted():
+    """Eriksen et al. (2001) model, L = a alpha q l^2, D = (b q^s + c alpha^2) q l^2 (alpha deg),
+    with the basestation's initial a = 0.003548, b = 0.011220, c = 5.7e-6, s = -1/4, l = 1.8 m
+    (SG calib constants; iop-apl-uw/basestation3 HydroModel.py).  Converted by hand here:
+    K_L = a (180/pi) rho/2 l^2 etc., at rho = 1027.5 and the stated match speed 0.25 m/s."""
+    g = load_glider("seaglider")
+    half_rho_l2 = 0.5 * 1027.5 * 1.8 ** 2
+    q = 0.5 * 1027.5 * 0.25 ** 2
+    assert g.hydro.K_L == pytest.approx(0.003548 * 180 / math.pi * half_rho_l2, rel=1e-4)
+    assert g.hydro.K_D == pytest.approx(5.7e-6 * (180 / math.pi) ** 2 * half_rho_l2, rel=1e-4)
+    assert g.hydro.K_D0 == pytest.approx(0.01122 * q ** -0.25 * half_rho_l2, rel=1e-4)
+    assert g.length == 1.8 and g.m == 52.0 and g.depth_rating == 1000.0
+
+
+def test_seaglider_nominal_glide_matches_the_published_flight_model():
+    """The published model's own steady-flight solution (basestation-style iteration on q),
+    fed the buoyancy this model needs at the nominal glide, flies at the nominal speed and
+    attack angle - exact at the match speed, and off by the q^s factor elsewhere."""
+    from auglab.design.flight_models import SeagliderFlightModel, seaglider_steady_flight
+    g = load_glider("seaglider")
+    fm = SeagliderFlightModel(a=0.003548, b=0.01122, c=5.7e-6, s=-0.25, length=1.8, rho=1027.5)
+    info = read_info(g)
+    eq = steady_glide(g, -info.nominal_glide_angle_deg, info.nominal_speed)
+    U, alpha = seaglider_steady_flight(fm, eq.glide_angle_deg, eq.m0 * g.g)
+    assert U == pytest.approx(0.25, rel=1e-6)
+    assert math.degrees(alpha) == pytest.approx(eq.alpha_deg, rel=1e-5)
+    # at 4x the buoyancy this model (drag ~ V^2) doubles its speed; the published model's
+    # profile drag grows as U^(2 + 2s) = U^1.5, so its speed grows about as B^(1/1.5):
+    # 0.25 * 4^(2/3) = 0.630 m/s (the induced drag, small at the shallow alpha, shifts it a little)
+    eq2 = steady_glide(g, -info.nominal_glide_angle_deg, 0.5, check_actuators=False)
+    assert eq2.m0 == pytest.approx(4 * eq.m0, rel=1e-12)
+    U2, _ = seaglider_steady_flight(fm, eq2.glide_angle_deg, eq2.m0 * g.g)
+    assert U2 == pytest.approx(0.25 * 4 ** (2 / 3), rel=0.01)
+
+
+def test_spray_nominal_is_its_published_typical_flight():
+    """Spray pages (spraydata.ucsd.edu/about): 0.25 m/s horizontal, 0.1 m/s vertical;
+    glides of 18-25 deg; 50 kg, 2 m, 1500 m rating (Sherman et al. 2001)."""
+    g = load_glider("spray")
+    info = read_info(g)
+    xi = math.radians(info.nominal_glide_angle_deg)
+    assert info.nominal_speed * math.cos(xi) == pytest.approx(0.25, rel=2e-3)
+    assert info.nominal_speed * math.sin(xi) == pytest.approx(0.10, rel=2e-3)
+    for xi_deg in (18.0, 25.0):                        # the published range is flyable
+        steady_glide(g, -xi_deg, info.nominal_speed)
+    assert (g.m, g.length, g.depth_rating) == (50.0, 2.0, 1500.0)
+
+
+@pytest.mark.parametrize("name", ["rogue", "seaglider", "spray"])
+def test_derived_numbers_reproduce_from_the_design_inputs(name):
+    d = raw(name)
+    if name == "rogue":        # equivalent spheroid of the published V and X_udot
+        from auglab.design.geometry import lamb_k_factors
+        a, b = d["geometry"]["length"] / 2, d["geometry"]["radius"]
+        V = 4 / 3 * math.pi * a * b * b
+        assert V * 1000 == pytest.approx(11.22, rel=2e-3)
+        assert lamb_k_factors(a, b).k1 * 1000 * V == pytest.approx(2.0, rel=2e-3)
+        return
+    for path, value in rederive(d).items():
+        sec, key = path.split(".")
+        got = d[sec][key]
+        np.testing.assert_allclose(got, value, rtol=1e-4, err_msg=f"{name}.{path}")
+
+
+# --------------------------------------------------------------------------- lateral status
+def test_unknown_lateral_coefficients_refuse_3d_work():
+    with pytest.raises(ConfigError) as e:
+        require_lateral(load_glider("rogue"), "a spiral mission")
+    assert e.value.field == "glider[rogue].lateral_coefficients" and "not published" in str(e.value)
+    for name in ("slocum", "seaglider", "spray"):
+        require_lateral(load_glider(name))
+    assert read_info(load_glider("seaglider")).lateral_coefficients == "estimated"
+
+
+# --------------------------------------------------------------------------- test 5
+def _write(tmp_path, d, name="my_glider.yaml"):
+    p = tmp_path / name
+    p.write_text(yaml.safe_dump(d))
+    return p
+
+
+def test_a_custom_file_anywhere_loads(tmp_path):
+    d = raw("spray")
+    d["name"] = "my_spray"
+    d["mass"]["m_bar"] = 7.0
+    d["mass"]["m_h"] = 42.0
+    g = load_glider(str(_write(tmp_path, d)))
+    assert g.name == "my_spray" and g.m_bar == 7.0
+    steady_glide(g, -21.8, 0.2693)
+    assert read_info(g).nominal_speed == 0.2693
+
+
+@pytest.mark.parametrize("mutate, field", [
+    (lambda d: d["mass"].__setitem__("m_f", [1.0, -3.0, 5.0]), "mass.m_f[1]"),
+    (lambda d: d["hydrodynamics"].pop("K_D0"), "hydrodynamics.K_D0"),
+    (lambda d: d["mass"].__setitem__("J", [1.0, 2.0]), "mass.J"),
+    (lambda d: d["actuators"].__setitem__("mb_range", [1.2, 0.8]), "actuators.mb_range"),
+    (lambda d: d["geometry"].__setitem__("length", "long"), "geometry.length"),
+])
+def test_a_broken_custom_file_fails_with_a_named_error(tmp_path, mutate, field):
+    d = raw("seaglider")
+    mutate(d)
+    with pytest.raises(ConfigError) as e:
+        load_glider(str(_write(tmp_path, d)))
+    assert e.value.field.endswith(field), e.value.field
+    assert str(e.value).startswith(e.value.field)
+
+
+@pytest.mark.parametrize("key, value", [("lateral_coefficients", "maybe"),
+                                        ("nominal", {"glide_angle_deg": 95.0, "speed": 0.3}),
+                                        ("nominal", {"glide_angle_deg": 20.0})])
+def test_a_bad_status_or_nominal_is_a_named_error(tmp_path, key, value):
+    d = raw("spray")
+    d[key] = value
+    with pytest.raises(ConfigError) as e:
+        read_info(str(_write(tmp_path, d)))
+    assert key in e.value.field
