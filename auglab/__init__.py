@@ -9,6 +9,8 @@ The public API (see README.md):
 * ``run_mission`` - a mission (sawtooth, spiral, rollturn, waypoint) with a controller
 * ``linearize``, ``planar_subsystem``, ``mode_table``, ``design_lqr``, atlases - stability
 * ``compose_config`` - a config composed as the command line would
+* ``load_environment``, ``plant_kwargs``, ``energy_summary`` - the ocean and the battery
+* ``compare_designs``, ``comparison_report`` - glider designs side by side
 """
 __version__ = "0.1.0"
 
@@ -36,6 +38,12 @@ _API = {
     "glide_atlas": "auglab.analysis",
     "spiral_atlas": "auglab.analysis",
     "compose_config": "auglab.runner.compose",
+    "load_environment": "auglab.environment",
+    "plant_kwargs": "auglab.environment",
+    "boundary_events": "auglab.environment",
+    "energy_summary": "auglab.energy",
+    "compare_designs": "auglab.compare",
+    "comparison_report": "auglab.compare",
     "ConfigError": "auglab.errors",
     "InadmissibleGlideError": "auglab.errors",
     "UnknownGliderError": "auglab.errors",

@@ -96,6 +96,9 @@ class Glider:
     nominal_glide_angle_deg: float = 25.0  # the design's nominal steady glide (magnitude) [deg]
     nominal_speed: float = 0.3             # [m/s]
     design_inputs: Mapping = field(default_factory=dict, compare=False)
+    #: the ``hull:`` and ``energy:`` sections (validated by auglab.environment / auglab.energy)
+    hull: Mapping = field(default_factory=dict, compare=False)
+    energy: Mapping = field(default_factory=dict, compare=False)
     provenance: Mapping[str, str] = field(default_factory=dict, compare=False)
     source: str = field(default="", compare=False)
 
@@ -132,6 +135,7 @@ class Glider:
             "rudder_coefficients": self.rudder_coefficients,
             "nominal": {"glide_angle_deg": self.nominal_glide_angle_deg, "speed": self.nominal_speed},
             "design_inputs": dict(self.design_inputs),
+            "hull": dict(self.hull), "energy": dict(self.energy),
             "provenance": dict(self.provenance),
         }
 
@@ -231,10 +235,18 @@ def glider_from_dict(d: Mapping, where: str = "glider", source: str = "") -> Gli
         nominal_glide_angle_deg=info.nominal_glide_angle_deg,
         nominal_speed=info.nominal_speed,
         design_inputs=info.design_inputs,
+        hull=_section(d, "hull", where), energy=_section(d, "energy", where),
         provenance=dict(d.get("provenance") or {}),
         source=source,
     )
     return validate(g, where)
+
+
+def _section(d: Mapping, key: str, where: str) -> dict:
+    val = d.get(key) or {}
+    if not isinstance(val, Mapping):
+        raise ConfigError(f"{where}.{key}", val, "must be a mapping")
+    return dict(val)
 
 
 def validate(g: Glider, where: str = "glider") -> Glider:

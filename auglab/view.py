@@ -42,7 +42,7 @@ def build(target: Path, *, plots: bool = False) -> tuple[Path, list[Path]]:
         ev = pd.read_parquet(ev_p) if ev_p.exists() else None
         meta = job_meta(target)
         rrd = write_recording(target, ts, ev, meta)
-        pngs = write_run_plots(target, ts, ev, "all", meta) if plots else []
+        pngs = write_run_plots(target / "plots", ts, ev, "all", meta) if plots else []
         return rrd, pngs
     if target.is_dir():
         from auglab.viz import write_sweep_plots, write_sweep_recording

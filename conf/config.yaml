@@ -5,6 +5,8 @@ defaults:
   - mission: spiral
   - controller: open_loop
   - stability: default     # settings of task=stability
+  - environment: still     # the water: still (the seed), uniform_current, stratified, ...
+  - energy: default        # pump, actuator and hotel energy, battery
   - override hydra/launcher: local
   - _self_
 
@@ -21,6 +23,7 @@ resume: false            # skip jobs whose results are complete (re-run a sweep 
 glider_file: null        # a user's glider YAML (python -m auglab glider=/path/my.yaml sets it)
 viz:
   rerun: true            # write trajectory.rrd per run (and sweep.rrd per sweep)
+  max_rows: 200000       # thin longer runs in the recording (the Parquet time series keeps every row)
 plot: all                # PNGs: all | none | a list such as [3D,theta,rp1]
 
 hydra:

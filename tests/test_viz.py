@@ -43,8 +43,12 @@ def glider():
 @pytest.fixture(scope="module")
 def run(glider):
     df, eq = _spiral_run(glider)
-    # A pitch command column, as a mission's controller would add (cmd_ prefix).
-    df["cmd_theta"] = math.radians(eq.pitch_deg)
+    # Command and reference columns as the missions add them (auglab.missions: cmd_* with
+    # units in attrs, NaN when a channel takes the other kind of command; ref_theta [rad]).
+    df["cmd_rudder_deg"] = RUDDER_DEG
+    df["cmd_wp1"] = np.nan
+    df["ref_theta"] = math.radians(eq.pitch_deg)
+    df.attrs["units"].update({"cmd_rudder_deg": "deg", "cmd_wp1": "m/s^2", "ref_theta": "rad"})
     # Events from the data: the 10 m and 20 m depth crossings, and a synthetic saturation.
     z = df["z"].to_numpy()
     t = df["t"].to_numpy()
@@ -226,7 +230,8 @@ EXPECTED_SERIES = {  # issue 5's list: group entity, index in the group, column,
     "beta": ("flow_angles", 1, "beta", 180 / math.pi), "rp1": ("moving_mass", 0, "rp1", 1.0),
     "rp2": ("moving_mass", 1, "rp2", 1.0), "mb": ("ballast", 0, "mb", 1.0),
     "rudder": ("rudder", 0, "delta", 180 / math.pi),
-    "cmd_theta": ("attitude", 2, "cmd_theta", 180 / math.pi),
+    "ref_theta": ("attitude", 2, "ref_theta", 180 / math.pi),
+    "cmd_rudder_deg": ("rudder", 1, "cmd_rudder_deg", 1.0),
 }
 
 
@@ -241,9 +246,15 @@ def test_recording_time_series(run, recording, name):
     names = e["static"]["SeriesLines:names"].to_pylist()[0]
     vals = _flat(e["Scalars:scalars"], len(names))
     np.testing.assert_allclose(vals[:, i], df[col].to_numpy() * scale, rtol=1e-12)
-    unit = "deg" if scale != 1.0 else None
-    if unit:
+    if scale != 1.0 or name.endswith("_deg"):
         assert "[deg]" in names[i]
+
+
+def test_recording_skips_empty_command_channels(recording):
+    _, ents = recording
+    assert not any("cmd_wp1" in e for e in ents)
+    names = ents["/timeseries/moving_mass_accel"]["static"]["SeriesLines:names"].to_pylist()[0]
+    assert len(names) == 2 and not any("cmd" in n for n in names)
 
 
 def test_recording_events(run, recording):
@@ -354,58 +365,100 @@ def test_posed_drawing_follows_the_attitude(run, glider):
 
 
 # --------------------------------------------------------------------------- 2. sweep
+JOBS = {"rudder=10": 10.0, "rudder=20": 20.0, "rudder=30": 30.0}
+
+
 @pytest.fixture(scope="module")
 def sweep_dir(glider, tmp_path_factory):
-    """A 3-job rudder sweep on disk in the runner's layout (runs/<sweep>/<job>/...)."""
+    """A 3-job rudder sweep on disk in the runner's layout (runs/<sweep>/<job>/..., Hydra's
+    multirun.yaml, a summary row per job with the swept key, config copies and metrics)."""
     import yaml
 
     root = tmp_path_factory.mktemp("sweep")
     rows = []
-    for i, rud in enumerate((10.0, 20.0, 30.0)):
+    for name, rud in JOBS.items():
         df, _ = _spiral_run(glider, rud, duration=200.0)
-        d = root / str(i)
+        d = root / name
         d.mkdir()
         df.to_parquet(d / "timeseries.parquet")
-        pd.DataFrame({"t": [0.0, 100.0], "kind": ["start", "depth_crossing"],
-                      "detail": ["", "job %d" % i]}).to_parquet(d / "events.parquet")
-        # Turn radius from the end state, R = V_h / Omega_3 (seed eq. 3.25 in the horizontal).
+        pd.DataFrame({"t": [0.0, 100.0], "kind": ["start", "inflection"],
+                      "detail": ["", name]}).to_parquet(d / "events.parquet")
+        # Turn radius from the end state, R = V_h / Omega_3 (seed eq. 3.25 in the horizontal)
+        # and the steady-spiral prediction of the equilibria module.
         radius = float(np.hypot(df.x_dot.iloc[-1], df.y_dot.iloc[-1]) / df.Omega3.iloc[-1])
-        row = {"rudder": rud, "radius_fit": radius, "status": "ok"}
+        pred = auglab.steady_spiral(glider, 25.0, 0.3, rudder_deg=rud).radius
+        row = {"job": name, "rudder": rud, "mission.rudder_deg": rud, "mission.duration": 200.0,
+               "measured_radius_m": radius, "predicted_radius_m": pred,
+               "steady_samples": 100, "status": "ok", "wall_time_s": 0.1 + rud / 100}
         pd.DataFrame([row]).to_parquet(d / "summary.parquet")
-        (d / "config.yaml").write_text(yaml.safe_dump({"glider": "slocum", "rudder": rud,
-                                                       "mission": {"kind": "spiral"}}))
-        rows.append(row)
+        (d / "config.yaml").write_text(yaml.safe_dump({
+            "glider": "slocum", "rudder": rud,
+            "mission": {"kind": "spiral", "rudder_deg": rud, "duration": 200.0}}))
+        rows.append(row | {"job_dir": name})
     pd.DataFrame(rows).to_parquet(root / "summary.parquet")
+    (root / "multirun.yaml").write_text(yaml.safe_dump({"hydra": {"overrides": {
+        "task": ["mission=spiral", "mission.duration=200", "rudder=10,20,30"]}}}))
     return root
 
 
-def test_sweep_recording_one_subtree_per_job(sweep_dir):
-    from auglab.viz import load_sweep, write_sweep_recording
+def test_sweep_reading(sweep_dir):
+    from auglab.viz import load_sweep
 
     sw = load_sweep(sweep_dir)
-    assert sw.swept == ["rudder"] and "radius_fit" in sw.metrics
+    # Swept: rudder (multirun.yaml); mission.rudder_deg follows it and is not a 2nd variable.
+    assert sw.swept == ["rudder"]
+    assert [j.label for j in sw.jobs] == ["rudder=10", "rudder=20", "rudder=30"]
+    # Metrics: results that vary; not config copies, not the predictions, not constants.
+    assert sw.metrics == ["measured_radius_m", "wall_time_s"]
+
+
+def test_sweep_recording_one_subtree_per_job(sweep_dir):
+    from auglab.viz import write_sweep_recording
+
     p = write_sweep_recording(sweep_dir)
     assert p == sweep_dir / "sweep.rrd"
     ents = _read(p)
+    esc = {rr.escape_entity_path_part(j): j for j in JOBS}
     jobs = {e.split("/")[2] for e in ents if e.startswith("/jobs/") and e.count("/") >= 3}
-    assert jobs == {"0", "1", "2"}
+    assert jobs == set(esc)
     views, queries = _blueprint(p)
     assert ("3D", "/jobs") in views
     for q in queries:
         assert _query_matches(q, ents), q
     # Each plot overlays the three jobs.
     assert {q for q in queries if q.endswith("/timeseries/depth")} == \
-        {f"/jobs/{j}/timeseries/depth" for j in ("0", "1", "2")}
-    for j, rud in zip(("0", "1", "2"), (10, 20, 30)):
-        n = len(pd.read_parquet(sweep_dir / j / "timeseries.parquet"))
+        {f"/jobs/{j}/timeseries/depth" for j in esc}
+    for j, name in esc.items():
+        n = len(pd.read_parquet(sweep_dir / name / "timeseries.parquet"))
         assert ents[f"/jobs/{j}/world/glider"]["rows"] == n
         assert ents[f"/jobs/{j}/timeseries/depth"]["rows"] == n
         assert ents[f"/jobs/{j}/events"]["rows"] == 2
         assert ents[f"/jobs/{j}/timeseries/depth"]["static"]["SeriesLines:names"].to_pylist()[0] \
-            == [f"rudder={rud} depth"]
+            == [f"{name} depth"]
         # Each job keeps its own rudder angle on its blade.
         qb = _flat(ents[f"/jobs/{j}/world/glider/body/rudder/blade"]["static"]["Transform3D:quaternion"], 4)
-        assert _blade_deflection_deg(qb[0]) == pytest.approx(rud, abs=1e-4)
+        assert _blade_deflection_deg(qb[0]) == pytest.approx(JOBS[name], abs=1e-4)
+
+
+def test_sweep_with_a_failed_job(sweep_dir, tmp_path):
+    """A job without a time series (failed) is in the summary, not in the 3-D scene."""
+    import shutil
+
+    from auglab.viz import write_sweep_plots, write_sweep_recording
+
+    d = tmp_path / "s"
+    shutil.copytree(sweep_dir, d)
+    (d / "rudder=20" / "timeseries.parquet").unlink()
+    s = pd.read_parquet(d / "summary.parquet")
+    s.loc[1, "status"] = "diverged"
+    s.to_parquet(d / "summary.parquet")
+    ents = _read(write_sweep_recording(d))
+    gone = f"/jobs/{rr.escape_entity_path_part('rudder=20')}/"
+    assert not any(e.startswith(gone) for e in ents)
+    assert any(e.startswith(f"/jobs/{rr.escape_entity_path_part('rudder=30')}/") for e in ents)
+    table = ents["/sweep_summary"]["static"]["TextDocument:text"].to_pylist()[0][0]
+    assert "| rudder=20 | 20 |" in table and "diverged" in table
+    assert [p.name for p in write_sweep_plots(d)] == ["sweep_metrics.png", "sweep_tracks.png"]
 
 
 def test_sweep_keys_from_summary_attrs(sweep_dir, tmp_path):
@@ -415,16 +468,17 @@ def test_sweep_keys_from_summary_attrs(sweep_dir, tmp_path):
 
     d = tmp_path / "s"
     shutil.copytree(sweep_dir, d)
-    s = pd.read_parquet(d / "summary.parquet")
-    s["job"] = ["0", "1", "2"]
-    s = s.iloc[::-1]                                     # rows out of job order: matched by name
-    s.attrs["swept"] = ["rudder"]
+    (d / "multirun.yaml").unlink()
+    s = pd.read_parquet(d / "summary.parquet").iloc[::-1]   # rows out of order: matched by name
+    s.attrs["swept"] = ["mission.rudder_deg"]
     s.to_parquet(d / "summary.parquet")
-    for j in ("0", "1", "2"):
-        (d / j / "config.yaml").unlink()
     sw = load_sweep(d)
-    assert sw.swept == ["rudder"]
-    assert {j.name: j.row["rudder"] for j in sw.jobs} == {"0": 10.0, "1": 20.0, "2": 30.0}
+    assert sw.swept == ["mission.rudder_deg"]
+    assert {j.name: j.row["rudder"] for j in sw.jobs} == JOBS
+    # Without attrs and multirun.yaml: the config entries that differ between the jobs.
+    s.attrs = {}
+    s.to_parquet(d / "summary.parquet")
+    assert load_sweep(d).swept == ["rudder"]
     with pytest.raises(ConfigError, match="swept"):
         load_sweep(d, swept="no_such_key")
     with pytest.raises(ConfigError, match="sweep_dir"):
@@ -481,7 +535,8 @@ def test_run_plots_selection_and_none(run, tmp_path):
     assert write_run_plots(tmp_path / "none", df, events, "none", meta) == []
     assert not (tmp_path / "none").exists() or not list((tmp_path / "none").glob("*.png"))
     # No command columns: no commands figure even with plot=all.
-    paths = write_run_plots(tmp_path / "nocmd", df.drop(columns=["cmd_theta"]), None, "all", meta)
+    nocmd = df.drop(columns=["cmd_rudder_deg", "cmd_wp1", "ref_theta"])
+    paths = write_run_plots(tmp_path / "nocmd", nocmd, None, "all", meta)
     assert "commands.png" not in [p.name for p in paths]
 
 

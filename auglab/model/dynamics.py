@@ -28,7 +28,8 @@ from auglab.model.frames import (add, cross, dot, gravity_direction_body, hadama
 from auglab.model.environment import current_velocity, displaced_mass
 from auglab.model.hydrodynamics import hydrodynamic_force, hydrodynamic_moment
 
-QUATERNION_GAIN = 1.0  # [1/s] pull of |q| back to one; has no effect on R(q)
+QUATERNION_GAIN = 0.01  # [1/s] pull of |q| back to one (R(q) normalises, so it has no effect
+# on the motion); small, because its eigenvalue -2 QUATERNION_GAIN would cap the explicit step size
 
 
 @njit

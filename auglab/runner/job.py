@@ -166,9 +166,12 @@ def _visualise(cfg: Mapping, out: Path, glider, summary: dict) -> None:
     meta = {"glider": glider.name, "length": glider.length, "radius": glider.radius,
             "mission": dict(cfg.get("mission") or {}).get("kind"),
             "waypoints": dict(cfg.get("mission") or {}).get("waypoints")}
+    seabed = dict(cfg.get("environment") or {}).get("seabed") or {}
+    if isinstance(seabed, dict) and seabed.get("depth") is not None:
+        meta["seabed_depth"] = seabed.get("depth")
     import auglab.viz as viz_mod
     if want_rrd:
-        viz_mod.write_recording(out / "trajectory.rrd", ts, ev, meta)
+        viz_mod.write_recording(out / "trajectory.rrd", ts, ev, meta, max_rows=viz.get("max_rows"))
     if want_png:
         viz_mod.write_run_plots(out / "plots", ts, ev, which=plot, meta=meta)
 

@@ -183,6 +183,7 @@ def _detect_swept(summary, dirs: list[Path], sweep_dir: Path) -> list[str]:
         flats = [_flatten(_read_yaml(d / "config.yaml") or {}) for d in dirs]
         if flats and all(flats):
             keys = [k for k in flats[0] if len({repr(f.get(k)) for f in flats}) > 1]
+            keys.sort(key=lambda k: k.count("."))   # top-level keys (what users sweep) first
     found = []
     for k in keys:
         for cand in (k, k.rsplit(".", 1)[-1]):

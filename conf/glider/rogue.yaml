@@ -54,6 +54,20 @@ actuators:
   rudder_max_deg: 0.0
   rudder_rate_deg_s: 1.0
 g: 9.81
+# --- water and battery (auglab.environment, auglab.energy) ---
+hull:
+  rho_ref: 1000.0
+  compressibility_per_dbar: 0.0
+  thermal_expansion_per_degC: 0.0
+  T_ref_degC: 15.0
+energy:
+  pump_efficiency: 0.3
+  pump_pressure_offset_pa: 0.0
+  hotel_power_w: 2.0
+  battery_capacity_wh: 100.0
+  moving_mass_efficiency: 0.3
+  moving_mass_energy_per_m: 100.0
+  rudder_energy_per_rad: 0.0
 provenance:
   depth_rating: "estimated: laboratory tank vehicle (Graver 2005 tested ROGUE in a tank a few metres deep); 5 m only scales missions"
   lateral_coefficients: "published: grande-dev/OpenMAUVe Glider_Lib/Vehicles/gliderROGUE.mo carries K_beta = K_MY = K_MR = 0 and Y_vdot = 0, i.e. no lateral model"
@@ -95,3 +109,14 @@ provenance:
   actuators.rudder_max_deg: "published: no rudder (0 deg)"
   actuators.rudder_rate_deg_s: "estimated: placeholder 1 deg/s for the loader (no rudder)"
   g: "published: gliderROGUE.mo uses g_n = 9.80665; 9.81 kept as in the seed (0.03 % difference)"
+  hull.rho_ref: "published: rho_0 = 1000 kg/m^3 in OpenMAUVe gliderROGUE.mo (tank, fresh water)"
+  hull.compressibility_per_dbar: "estimated: a 5 m tank makes hull compression negligible"
+  hull.thermal_expansion_per_degC: "estimated: isothermal tank"
+  hull.T_ref_degC: "estimated: no published figure for this glider; an order-of-magnitude value, uncertain by a factor 2"
+  energy.pump_efficiency: "estimated: no published figure for this glider; an order-of-magnitude value, uncertain by a factor 2"
+  energy.hotel_power_w: "estimated: laboratory electronics"
+  energy.battery_capacity_wh: "estimated: no published figure for this glider; an order-of-magnitude value, uncertain by a factor 2"
+  energy.moving_mass_efficiency: "estimated: no published figure for this glider; an order-of-magnitude value, uncertain by a factor 2"
+  energy.moving_mass_energy_per_m: "estimated: no published figure for this glider; an order-of-magnitude value, uncertain by a factor 2"
+  energy.rudder_energy_per_rad: "published: no rudder"
+  energy.pump_pressure_offset_pa: "estimated: zero, the pump works against the sea pressure only (no internal pressure offset modelled)"

@@ -67,6 +67,20 @@ design_inputs:               # inputs of auglab.design.library.rederive (ignored
   reference_speed: 0.25
   moment_arm: -0.3
   seaglider_flight_model: {a: 0.003548, b: 0.01122, c: 5.7e-6, s: -0.25, length: 1.8, rho: 1027.5, match_speed: 0.25}
+# --- water and battery (auglab.environment, auglab.energy) ---
+hull:
+  rho_ref: 1027.5
+  compressibility_per_dbar: 4.1e-06
+  thermal_expansion_per_degC: 7.05e-05
+  T_ref_degC: 15.0
+energy:
+  pump_efficiency: 0.3
+  pump_pressure_offset_pa: 0.0
+  hotel_power_w: 0.15
+  battery_capacity_wh: 2800.0
+  moving_mass_efficiency: 0.3
+  moving_mass_energy_per_m: 100.0
+  rudder_energy_per_rad: 0.0
 provenance:
   depth_rating: "published: Eriksen et al. (2001), 1000 m design depth"
   lateral_coefficients: "estimated: no lateral coefficients are published for Seaglider; K_beta, K_MY, K_MR, K_q1, K_q3 from wing/fin strip theory (auglab.design.geometry.estimate), uncertain by a factor 2"
@@ -109,3 +123,14 @@ provenance:
   actuators.rudder_max_deg: "published: no rudder (0 deg)"
   actuators.rudder_rate_deg_s: "estimated: placeholder for the loader (no rudder)"
   g: "published: seed (g = 9.81 m/s^2)"
+  hull.rho_ref: "published: UW basestation FM_default_rho0 nominal 1027.5 kg/m^3 (iop-apl-uw/basestation3)"
+  hull.compressibility_per_dbar: "published: UW basestation default abs_compress = 4.1e-6 /dbar for Seaglider (iop-apl-uw/basestation3 FlightModel.py get_FM_defaults; Eriksen et al. 2001: hull slightly less compressible than sea water)"
+  hull.thermal_expansion_per_degC: "published: UW basestation default therm_expan = 7.05e-5 /degC (FlightModel.py get_FM_defaults)"
+  hull.T_ref_degC: "published: UW basestation temp_ref = 15 degC (FlightModel.py get_FM_defaults)"
+  energy.pump_efficiency: "estimated: high-pressure reciprocating pump; uncertain by a factor 2"
+  energy.hotel_power_w: "estimated: low-power controller and CT sail; uncertain by a factor 2"
+  energy.battery_capacity_wh: "estimated: ~10 MJ of primary lithium cells; uncertain by 30 %"
+  energy.moving_mass_efficiency: "estimated: no published figure for this glider; an order-of-magnitude value, uncertain by a factor 2"
+  energy.moving_mass_energy_per_m: "estimated: no published figure for this glider; an order-of-magnitude value, uncertain by a factor 2"
+  energy.rudder_energy_per_rad: "published: Seaglider has no rudder (Eriksen et al. 2001)"
+  energy.pump_pressure_offset_pa: "estimated: zero, the pump works against the sea pressure only (no internal pressure offset modelled)"

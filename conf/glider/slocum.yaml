@@ -50,6 +50,20 @@ actuators:
   rudder_max_deg: 30.0       # rudder deflection limit [deg]
   rudder_rate_deg_s: 10.0    # rudder slew rate [deg/s]
 g: 9.81                      # [m/s^2]
+# --- water and battery (auglab.environment, auglab.energy) ---
+hull:
+  rho_ref: 1025.0
+  compressibility_per_dbar: 3.0e-06
+  thermal_expansion_per_degC: 6.9e-05
+  T_ref_degC: 15.0
+energy:
+  pump_efficiency: 0.5
+  pump_pressure_offset_pa: 0.0
+  hotel_power_w: 0.5
+  battery_capacity_wh: 800.0
+  moving_mass_efficiency: 0.3
+  moving_mass_energy_per_m: 100.0
+  rudder_energy_per_rad: 2.0
 provenance:
   depth_rating: "estimated: the 1000 m rating of the deep Slocum G2/G3; the benchmark model itself has no depth limit (no compressibility)"
   nominal: "published: seed section 4.2 (xi_d = 25 deg, V_d = 0.3 m/s)"
@@ -91,3 +105,14 @@ provenance:
   actuators.rudder_max_deg: "estimated: 30 deg, covers the seed's 25 deg spiral"
   actuators.rudder_rate_deg_s: "estimated: 10 deg/s servo slew rate"
   g: "published: seed (g = 9.81 m/s^2)"
+  hull.rho_ref: "estimated: standard sea-water density 1025 kg/m^3 for the seed's m = 50 kg"
+  hull.compressibility_per_dbar: "estimated: aluminium hull somewhat stiffer than sea water (4.4e-6 /dbar); uncertain by a factor 2"
+  hull.thermal_expansion_per_degC: "estimated: 3 x the linear expansion of aluminium (23e-6 /K)"
+  hull.T_ref_degC: "estimated: 15 degC, as the Seaglider basestation's temp_ref"
+  energy.pump_efficiency: "estimated: shallow piston pump; uncertain by a factor 2"
+  energy.hotel_power_w: "estimated: typical 0.3-1 W glider hotel load"
+  energy.battery_capacity_wh: "estimated: alkaline pack of a shallow Slocum; uncertain by a factor 2"
+  energy.moving_mass_efficiency: "estimated: lead-screw drive"
+  energy.moving_mass_energy_per_m: "estimated: ~1 W pitch motor moving 1 cm/s"
+  energy.rudder_energy_per_rad: "estimated: small fin servo"
+  energy.pump_pressure_offset_pa: "estimated: zero, the pump works against the sea pressure only (no internal pressure offset modelled)"

@@ -66,6 +66,20 @@ design_inputs:
   reference_speed: 0.2693
   moment_arm: -0.25
   performance: {horizontal_speed: 0.25, vertical_speed: 0.1, glide_range_deg: [18.0, 25.0]}
+# --- water and battery (auglab.environment, auglab.energy) ---
+hull:
+  rho_ref: 1025.0
+  compressibility_per_dbar: 3.6e-06
+  thermal_expansion_per_degC: 6.9e-05
+  T_ref_degC: 15.0
+energy:
+  pump_efficiency: 0.3
+  pump_pressure_offset_pa: 0.0
+  hotel_power_w: 0.2
+  battery_capacity_wh: 3600.0
+  moving_mass_efficiency: 0.3
+  moving_mass_energy_per_m: 100.0
+  rudder_energy_per_rad: 0.0
 provenance:
   depth_rating: "published: Sherman et al. (2001) / Scripps IDG Spray page, 1500 m"
   lateral_coefficients: "estimated: not public; fin and wing strip theory (auglab.design.geometry.estimate), factor 2"
@@ -108,3 +122,14 @@ provenance:
   actuators.rudder_max_deg: "published: no rudder (0 deg)"
   actuators.rudder_rate_deg_s: "estimated: placeholder for the loader (no rudder)"
   g: "published: seed (g = 9.81 m/s^2)"
+  hull.rho_ref: "estimated: standard sea water"
+  hull.compressibility_per_dbar: "estimated: aluminium pressure hull; uncertain by a factor 2"
+  hull.thermal_expansion_per_degC: "estimated: 3 x the linear expansion of aluminium"
+  hull.T_ref_degC: "estimated: no published figure for this glider; an order-of-magnitude value, uncertain by a factor 2"
+  energy.pump_efficiency: "estimated: no published figure for this glider; an order-of-magnitude value, uncertain by a factor 2"
+  energy.hotel_power_w: "estimated: no published figure for this glider; an order-of-magnitude value, uncertain by a factor 2"
+  energy.battery_capacity_wh: "estimated: primary lithium packs (Sherman et al. 2001 report ~13 MJ); uncertain by 30 %"
+  energy.moving_mass_efficiency: "estimated: no published figure for this glider; an order-of-magnitude value, uncertain by a factor 2"
+  energy.moving_mass_energy_per_m: "estimated: no published figure for this glider; an order-of-magnitude value, uncertain by a factor 2"
+  energy.rudder_energy_per_rad: "published: Spray has no rudder (Sherman et al. 2001)"
+  energy.pump_pressure_offset_pa: "estimated: zero, the pump works against the sea pressure only (no internal pressure offset modelled)"

@@ -16,6 +16,8 @@ min_depth: ${auglab.within_rating:5.0,${glider.depth_rating},0.1}  # [m]: 5 m, o
 max_depth: ${auglab.within_rating:100.0,${glider.depth_rating}}  # [m]: 100 m, or 80 % of the rating
 start_depth: 0.0          # [m]
 max_duration: 40000.0     # time limit [s]
+current_correction: false # true: estimate the depth-averaged current at each surfacing (GPS fix vs
+                          # dead reckoning) and steer the heading that cancels it
 dt_out: 1.0               # [s]
 rtol: 1.0e-8
 atol: 1.0e-10

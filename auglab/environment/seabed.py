@@ -1,0 +1,142 @@
+"""The seabed: flat or gridded bathymetry, the altimeter inflection and the seabed stop.
+
+A flat seabed is two depth events fixed for the whole run (``boundary_events``).
+Gridded bathymetry depends on where the glider is, so the mission asks at every
+controller tick for the events of the shallowest bottom within the distance it
+can travel before the next tick (``local_seabed_events``): conservative, and the
+integration still stops exactly at the crossing.
+
+Event names start with ``seabed:`` (the run ends: the glider hit the bottom) or
+``altimeter:`` (the mission turns the dive into a climb).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from auglab.environment.config import Environment, data_path
+from auglab.errors import ConfigError
+
+SEABED = "seabed"
+ALTIMETER = "altimeter"
+
+
+@dataclass(frozen=True)
+class Bathymetry:
+    """Seabed depth [m, positive down] on axes x (north), y (east) [m]; bilinear, clamped."""
+    x: np.ndarray
+    y: np.ndarray
+    depth: np.ndarray   # (nx, ny)
+
+    def __call__(self, x, y):
+        from scipy.interpolate import RegularGridInterpolator
+        f = RegularGridInterpolator((self.x, self.y), self.depth)
+        xq = np.clip(np.asarray(x, dtype=float), self.x[0], self.x[-1])
+        yq = np.clip(np.asarray(y, dtype=float), self.y[0], self.y[-1])
+        out = f(np.stack(np.broadcast_arrays(xq, yq), axis=-1).reshape(-1, 2))
+        return float(out[0]) if np.ndim(xq) == 0 and np.ndim(yq) == 0 else out.reshape(np.shape(xq + yq))
+
+    def shallowest_within(self, x: float, y: float, radius: float) -> float:
+        """The shallowest bottom depth in the square of half-width ``radius`` about (x, y):
+        the grid nodes inside it and the interpolated values at its corners and centre."""
+        cands = [self(x, y)]
+        for dx in (-radius, radius):
+            for dy in (-radius, radius):
+                cands.append(self(x + dx, y + dy))
+        ix = (self.x >= x - radius) & (self.x <= x + radius)
+        iy = (self.y >= y - radius) & (self.y <= y + radius)
+        if ix.any() and iy.any():
+            cands.append(float(self.depth[np.ix_(ix, iy)].min()))
+        return float(min(cands))
+
+
+def read_bathymetry(env: Environment) -> Bathymetry:
+    """The gridded seabed of ``env.seabed`` (inline table or NetCDF).
+
+    NetCDF: a variable with standard_name ``sea_floor_depth_below_sea_surface`` (or named
+    ``depth``), or ``height_above_reference_ellipsoid``/``altitude``/``elevation`` (negative
+    below sea level, flipped); axes as for the current grid (projection metres or lon/lat
+    about the environment's latitude/longitude)."""
+    s = env.seabed
+    if not s.file:
+        return Bathymetry(np.asarray(s.x, float), np.asarray(s.y, float), np.asarray(s.depths, float))
+    import xarray as xr
+
+    from auglab.environment.currents import EARTH_RADIUS, _metres, _role
+    path = data_path(s.file)
+    with xr.open_dataset(path) as ds:
+        name, sign = None, 1.0
+        for v in ds.data_vars:
+            sn = ds[v].attrs.get("standard_name", "")
+            if sn == "sea_floor_depth_below_sea_surface" or v == "depth":
+                name, sign = v, 1.0
+                break
+            if sn in ("height_above_reference_ellipsoid", "altitude", "height") or v == "elevation":
+                name, sign = v, -1.0
+        if name is None:
+            raise ConfigError(f"environment.seabed.file[{path.name}]", list(ds.data_vars),
+                              "no sea_floor_depth_below_sea_surface (or elevation) variable")
+        da = ds[name]
+        roles = {_role(ds[d]): d for d in da.dims}
+        if set(roles) != {"X", "Y"}:
+            raise ConfigError(f"environment.seabed.file[{path.name}].{name}", list(da.dims),
+                              "the bathymetry must have exactly the X and Y dimensions")
+        ax = {}
+        for r in ("X", "Y"):
+            c = ds[roles[r]]
+            vals = np.asarray(c.values, float)
+            if str(c.attrs.get("units", "")).lower().startswith("degree"):
+                if r == "X":
+                    coslat = math.cos(math.radians(env.latitude))
+                    vals = EARTH_RADIUS * coslat * np.radians(vals - env.longitude)
+                else:
+                    vals = EARTH_RADIUS * np.radians(vals - env.latitude)
+            else:
+                vals = _metres(vals, str(c.attrs.get("units", "m")), roles[r])
+            ax[r] = vals
+        dep = sign * np.asarray(da.transpose(roles["Y"], roles["X"]).values, float)
+    ix, iy = np.argsort(ax["Y"]), np.argsort(ax["X"])
+    dep = dep[ix][:, iy]
+    if not np.all(np.isfinite(dep)):
+        raise ConfigError(f"environment.seabed.file[{path.name}]", "NaN", "depths must be finite")
+    return Bathymetry(ax["Y"][ix], ax["X"][iy], dep)
+
+
+def seabed_depth(env: Environment, x: float, y: float, bathymetry: Bathymetry | None = None) -> float:
+    """Seabed depth [m] below (x, y): inf without a seabed."""
+    s = env.seabed
+    if s.kind == "none":
+        return math.inf
+    if s.kind == "flat":
+        return s.depth
+    return (bathymetry or read_bathymetry(env))(x, y)
+
+
+def depth_events(env: Environment, bottom: float) -> list:
+    """The seabed stop and the altimeter inflection above a bottom at depth ``bottom`` [m]."""
+    from auglab.simulation import LinearEvent
+
+    if not math.isfinite(bottom):
+        return []
+    ev = [LinearEvent.depth(bottom, +1, f"{SEABED}: hit the seabed at {bottom:.1f} m")]
+    alt = env.seabed.altimeter_altitude
+    if alt is not None and bottom - alt > 0:
+        ev.append(LinearEvent.depth(bottom - alt, +1,
+                                    f"{ALTIMETER}: {alt:g} m above the seabed ({bottom - alt:.1f} m)"))
+    return ev
+
+
+def local_seabed_events(env: Environment, x: float, y: float, radius: float = 0.0,
+                        bathymetry: Bathymetry | None = None) -> list:
+    """For gridded bathymetry, call at each controller tick: the seabed/altimeter events of the
+    shallowest bottom within ``radius`` [m] of (x, y) (use the distance the glider can cover
+    until the next tick, e.g. 1.5 x speed x period).  Flat seabeds: the fixed events."""
+    s = env.seabed
+    if s.kind == "none":
+        return []
+    if s.kind == "flat":
+        return depth_events(env, s.depth)
+    bathy = bathymetry or read_bathymetry(env)
+    return depth_events(env, bathy.shallowest_within(x, y, radius))
