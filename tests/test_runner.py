@@ -150,3 +150,40 @@ def test_the_same_mission_on_every_design_and_the_comparison(tmp_path):
     rep = comparison_report(["slocum", "rogue", "seaglider", "spray"], tmp_path / "cmp", summary=sweep)
     assert len(rep.table) == 4 and (rep.table.mission_status == "ok").all()
     assert (tmp_path / "cmp" / "comparison.md").is_file()
+
+
+def test_a_users_glider_file_and_config_dir(tmp_path):
+    """glider=/path/my.yaml and --config-dir with the user's own gliders and missions."""
+    import yaml
+
+    from auglab.glider import config_dir
+    mine = yaml.safe_load((config_dir() / "glider" / "slocum.yaml").read_text())
+    mine["name"] = "heavy_slocum"
+    mine["mass"]["m_bar"] = 10.0
+    mine["mass"]["m_h"] = 39.0
+    path = tmp_path / "my_glider.yaml"
+    path.write_text(yaml.safe_dump(mine))
+    auglab([f"glider={path}", "mission=spiral", "hydra.run.dir=out1", *FAST], tmp_path)
+    s = pd.read_parquet(tmp_path / "out1" / "summary.parquet")
+    assert s["glider"].iloc[0] == "heavy_slocum" and s["status"].iloc[0] == "ok"
+    # a user config dir with its own glider and mission
+    user = tmp_path / "userconf"
+    (user / "glider").mkdir(parents=True)
+    (user / "mission").mkdir()
+    (user / "glider" / "mine.yaml").write_text(yaml.safe_dump(mine))
+    (user / "mission" / "short_spiral.yaml").write_text(
+        (config_dir() / "mission" / "spiral.yaml").read_text().replace("duration: 2000.0", "duration: 600.0")
+        .replace("steady_after: 1000.0", "steady_after: 300.0"))
+    auglab([f"hydra.searchpath=[file://{user}]", "glider=mine", "mission=short_spiral",
+            "hydra.run.dir=out2", *FAST], tmp_path)
+    s = pd.read_parquet(tmp_path / "out2" / "summary.parquet")
+    assert s["glider"].iloc[0] == "heavy_slocum" and s["status"].iloc[0] == "ok"
+    assert s["duration_s"].iloc[0] == 600.0
+    # a broken user glider fails before anything runs, naming the field
+    mine["mass"]["m_f"] = [5.0, -60.0, 70.0]
+    path.write_text(yaml.safe_dump(mine))
+    p = auglab([f"glider={path}", "mission=spiral", "hydra.run.dir=out3", *FAST], tmp_path, check=False)
+    assert p.returncode != 0
+    s = pd.read_parquet(tmp_path / "out3" / "summary.parquet")
+    assert s["status"].iloc[0] == "failed" and "mass.m_f[1] = -60.0" in s["message"].iloc[0]
+    assert not (tmp_path / "out3" / "timeseries.parquet").exists()
