@@ -84,14 +84,35 @@ def _col(ts, name):
 
 def count_dives(z: np.ndarray, min_prominence: float) -> int:
     """Deep turning points of the depth record that stand ``min_prominence`` [m] below their
-    shallower neighbouring turning points (scipy.signal.find_peaks prominence)."""
-    from scipy.signal import find_peaks
+    shallower neighbouring turning points (a hysteresis count: a dive is a descent of at least
+    ``min_prominence`` followed by an ascent of at least as much, or the end of the record).
+
+    Plain numpy on the turning points only (scipy.signal would cost 0.6 s of import per run).
+    """
+    z = np.asarray(z, dtype=float)
     if z.size < 3:
         return 0
-    # pad with the shallowest depth so that a run ending at its deepest point counts its dive
-    zp = np.r_[z, z.min()]
-    peaks, _ = find_peaks(zp, prominence=min_prominence)
-    return int(peaks.size)
+    zp = np.r_[z, z.min()]  # a run ending at its deepest point counts its dive
+    d = np.diff(zp)
+    keep = np.flatnonzero(d != 0)
+    if keep.size == 0:
+        return 0
+    s = np.sign(d[keep])
+    turns = np.r_[zp[keep[0]], zp[keep[1:][s[1:] != s[:-1]]], zp[-1]]
+    dives = 0
+    shallow = deep = turns[0]
+    descending = False
+    for zi in turns[1:]:
+        if not descending:
+            shallow = min(shallow, zi)
+            if zi - shallow >= min_prominence:
+                descending, deep = True, zi
+        else:
+            deep = max(deep, zi)
+            if deep - zi >= min_prominence:
+                dives += 1
+                descending, shallow = False, zi
+    return dives
 
 
 def energy_summary(timeseries, events=None, glider=None, env=None, energy_cfg: Mapping | None = None,

@@ -84,38 +84,44 @@ def bench_cli(repeat, extra=()):
     return med
 
 
-def bench_sawtooth_30d(days=30.0):
-    """30-day open-loop sawtooth between 5 m and 1000 m, in-process; returns (s, peak MB, legs)."""
-    import resource
-
-    from auglab.missions import run_mission
-    import auglab
-    g = auglab.load_glider("slocum")
-    mission = {"kind": "sawtooth", "min_depth": 5.0, "max_depth": 1000.0, "glide_angle_deg": 25.0,
-               "speed": 0.3, "cycles": None, "duration": days * 86400.0}
-    rows = [0]
-
-    def sink(df):
-        rows[0] += len(df)
-    run_mission(g, dict(mission, duration=3600.0), {"kind": "open_loop"}, dt_out=60.0,
-                timeseries_sink=sink)
-    t = time.perf_counter()
-    res = run_mission(g, mission, {"kind": "open_loop"}, dt_out=60.0, timeseries_sink=sink)
-    wall = time.perf_counter() - t
-    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
-    legs = res.summary.get("legs", res.summary.get("n_legs"))
-    return wall, peak, legs
+_SAWTOOTH = r"""
+import json, resource, sys, time
+import auglab
+from auglab.missions import run_mission
+days = float(sys.argv[1])
+g = auglab.load_glider("slocum")
+mission = {"kind": "sawtooth", "min_depth": 5.0, "max_depth": 1000.0, "glide_angle_deg": 25.0,
+           "speed": 0.3, "cycles": None, "duration": days * 86400.0, "rtol": 1e-6, "atol": 1e-8}
+rows = [0]
+def sink(df):  # a sink that keeps nothing: the run streams, as the runner's Parquet writer does
+    rows[0] += len(df)
+run_mission(g, dict(mission, duration=3600.0), {"kind": "open_loop"}, dt_out=60.0, timeseries_sink=sink)
+t = time.perf_counter()
+res = run_mission(g, mission, {"kind": "open_loop"}, dt_out=60.0, timeseries_sink=sink)
+wall = time.perf_counter() - t
+print(json.dumps({"wall": wall, "peak_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+                  "legs": res.summary.get("legs"), "rows": rows[0]}))
+"""
 
 
-def bench_sweep(n_jobs_total=100):
+def bench_sawtooth(days):
+    """Open-loop sawtooth 5-1000 m for ``days``, in a fresh process: (wall s, peak RSS MB, legs)."""
+    import json
     env = dict(os.environ, PYTHONPATH=str(ROOT))
-    rudders = ",".join(str(10 + 15 * i / (n_jobs_total - 1)) for i in range(n_jobs_total))
+    out = subprocess.run([sys.executable, "-c", _SAWTOOTH, str(days)], env=env, capture_output=True,
+                         text=True, check=True)
+    r = json.loads(out.stdout.strip().splitlines()[-1])
+    return r["wall"], r["peak_mb"], r["legs"]
+
+
+def bench_sweep(n_jobs_total=100, extra=()):
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    rudders = ",".join(f"{10 + 15 * i / (n_jobs_total - 1):.4f}" for i in range(n_jobs_total))
     out = {}
     with tempfile.TemporaryDirectory() as d:
         for n in (1, 2):
             cmd = [sys.executable, "-m", "auglab", "-m", "mission=spiral", f"rudder={rudders}",
-                   "plot=none", "viz.rerun=false", f"hydra.launcher.n_jobs={n}",
-                   f"hydra.sweep.dir={d}/n{n}"]
+                   *extra, f"hydra.launcher.n_jobs={n}", f"hydra.sweep.dir={d}/n{n}"]
             t = time.perf_counter()
             subprocess.run(cmd, cwd=d, env=env, capture_output=True, check=True)
             out[n] = time.perf_counter() - t
@@ -134,22 +140,24 @@ def main():
     s = bench_spiral(rep)
     rows.append(("2000 s rudder-25 spiral, in-process simulate", f"{s * 1e3:.1f} ms "
                  f"({2000 / s:.2g}x real time)", "<= 10 ms"))
-    rows.append(("python -m auglab mission=spiral rudder=25 (all outputs)",
+    rows.append(("python -m auglab mission=spiral rudder=25 (default outputs)",
                  f"{bench_cli(rep if not args.quick else 2):.2f} s", "<= 3 s"))
     rows.append(("  same with plot=none viz.rerun=false",
                  f"{bench_cli(rep if not args.quick else 2, ['plot=none', 'viz.rerun=false']):.2f} s", ""))
     try:
-        wall, peak, legs = bench_sawtooth_30d(args.days)
-        wall3, peak3, _ = bench_sawtooth_30d(args.days / 10)
+        wall, peak, legs = bench_sawtooth(args.days)
+        wall3, peak3, _ = bench_sawtooth(args.days / 10)
         rows.append((f"{args.days:g}-day sawtooth 5-1000 m, open loop ({legs} legs)", f"{wall:.2f} s", "<= 15 s"))
-        rows.append(("peak RSS: 1/10 of that mission vs whole", f"{peak3:.0f} MB vs {peak:.0f} MB", "flat"))
+        rows.append(("peak RSS of the process: 1/10 of that mission vs whole",
+                     f"{peak3:.0f} MB vs {peak:.0f} MB", "flat"))
     except ImportError as e:
         rows.append(("30-day sawtooth", f"unavailable ({e})", ""))
     if not args.quick:
-        sw = bench_sweep()
-        eff = sw[1] / (2 * sw[2])
-        rows.append(("100-job spiral sweep, 1 vs 2 workers", f"{sw[1]:.1f} s vs {sw[2]:.1f} s "
-                     f"(efficiency {100 * eff:.0f} %)", ">= 80 %"))
+        for label, extra in (("default outputs", ()), ("plot=none viz.rerun=false", ("plot=none", "viz.rerun=false"))):
+            sw = bench_sweep(100, extra)
+            eff = sw[1] / (2 * sw[2])
+            rows.append((f"100-job spiral sweep, 1 vs 2 workers, {label}", f"{sw[1]:.1f} s vs {sw[2]:.1f} s "
+                         f"(efficiency {100 * eff:.0f} %)", ">= 80 %"))
     print(f"\nauglab benchmarks on {os.cpu_count()} cores, Python {sys.version.split()[0]}\n")
     w = max(len(r[0]) for r in rows)
     print(f"{'figure':<{w}}  {'measured':<40} target")

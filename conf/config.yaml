@@ -24,7 +24,7 @@ glider_file: null        # a user's glider YAML (python -m auglab glider=/path/m
 viz:
   rerun: true            # write trajectory.rrd per run (and sweep.rrd per sweep)
   max_rows: 200000       # thin longer runs in the recording (the Parquet time series keeps every row)
-plot: all                # PNGs: all | none | a list such as [3D,theta,rp1]
+plot: [3D, tracks, attitude, masses]   # PNGs: a list of figures or seed -p names, all (ten figures) or none
 
 hydra:
   run:
