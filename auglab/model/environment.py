@@ -23,21 +23,13 @@ from auglab.model._jit import njit
 
 @njit
 def _interp1(p, off, n, zq, col):
-    """Linear interpolation in a packed table: x = p[off:off+n], y = p[off+col*n : ...]; clamped."""
-    if zq <= p[off]:
-        return p[off + col * n]
-    if zq >= p[off + n - 1]:
-        return p[off + col * n + n - 1]
-    lo, hi = 0, n - 1
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        if p[off + mid] <= zq:
-            lo = mid
-        else:
-            hi = mid
-    z0, z1 = p[off + lo], p[off + hi]
-    w = (zq - z0) / (z1 - z0)
-    return (1.0 - w) * p[off + col * n + lo] + w * p[off + col * n + hi]
+    """Linear interpolation in a packed table: x = p[off:off+n], y = p[off+col*n : ...]; clamped.
+
+    Tables have at least two points (``pack`` checks it).
+    """
+    i, w = _axis_cell(p, off, n, zq)
+    base = off + col * n
+    return (1.0 - w) * p[base + i] + w * p[base + i + 1]
 
 
 @njit
