@@ -187,3 +187,18 @@ def test_a_users_glider_file_and_config_dir(tmp_path):
     s = pd.read_parquet(tmp_path / "out3" / "summary.parquet")
     assert s["status"].iloc[0] == "failed" and "mass.m_f[1] = -60.0" in s["message"].iloc[0]
     assert not (tmp_path / "out3" / "timeseries.parquet").exists()
+
+
+def test_environment_group_and_energy_in_the_summary(tmp_path):
+    """Issue #9 through the CLI: the environment group changes the water, every summary has energy."""
+    auglab(["-m", "mission=sawtooth", "environment=still,uniform_current", *FAST], tmp_path)
+    (sweep,) = sweep_dirs(tmp_path)
+    df = pd.read_parquet(sweep / "summary.parquet").set_index("environment")
+    assert (df["status"] == "ok").all()
+    for col in ("energy_total_J", "energy_per_dive_J", "endurance_days", "range_km"):
+        assert (df[col] > 0).all(), col
+    ts = {env: pd.read_parquet(sweep / df.loc[env, "job_dir"] / "timeseries.parquet")
+          for env in ("still", "uniform_current")}
+    # the same flight through the water, carried by the current over the ground
+    assert abs(ts["still"]["y"]).max() < 1e-9
+    assert abs(ts["uniform_current"]["y"]).max() > 1.0

@@ -31,20 +31,39 @@ class Bathymetry:
     depth: np.ndarray   # (nx, ny)
 
     def __call__(self, x, y):
-        from scipy.interpolate import RegularGridInterpolator
-        f = RegularGridInterpolator((self.x, self.y), self.depth)
         xq = np.clip(np.asarray(x, dtype=float), self.x[0], self.x[-1])
         yq = np.clip(np.asarray(y, dtype=float), self.y[0], self.y[-1])
-        out = f(np.stack(np.broadcast_arrays(xq, yq), axis=-1).reshape(-1, 2))
-        return float(out[0]) if np.ndim(xq) == 0 and np.ndim(yq) == 0 else out.reshape(np.shape(xq + yq))
+        xb, yb = np.broadcast_arrays(xq, yq)
+        out = self._bilinear(xb.ravel(), yb.ravel())
+        return float(out[0]) if np.ndim(xq) == 0 and np.ndim(yq) == 0 else out.reshape(xb.shape)
+
+    def _bilinear(self, xq: np.ndarray, yq: np.ndarray) -> np.ndarray:
+        """Bilinear interpolation at points inside the grid (as scipy's
+        RegularGridInterpolator(method="linear"), without building one per call)."""
+        d = self.depth
+        if self.x.size == 1 and self.y.size == 1:
+            return np.full(xq.shape, float(d[0, 0]))
+        i = np.clip(np.searchsorted(self.x, xq, side="right") - 1, 0, max(self.x.size - 2, 0))
+        j = np.clip(np.searchsorted(self.y, yq, side="right") - 1, 0, max(self.y.size - 2, 0))
+        if self.x.size > 1:
+            fx = (xq - self.x[i]) / (self.x[i + 1] - self.x[i])
+            i1 = i + 1
+        else:
+            fx, i1 = np.zeros_like(xq), i
+        if self.y.size > 1:
+            fy = (yq - self.y[j]) / (self.y[j + 1] - self.y[j])
+            j1 = j + 1
+        else:
+            fy, j1 = np.zeros_like(yq), j
+        return ((1 - fx) * (1 - fy) * d[i, j] + fx * (1 - fy) * d[i1, j]
+                + (1 - fx) * fy * d[i, j1] + fx * fy * d[i1, j1])
 
     def shallowest_within(self, x: float, y: float, radius: float) -> float:
         """The shallowest bottom depth in the square of half-width ``radius`` about (x, y):
         the grid nodes inside it and the interpolated values at its corners and centre."""
-        cands = [self(x, y)]
-        for dx in (-radius, radius):
-            for dy in (-radius, radius):
-                cands.append(self(x + dx, y + dy))
+        px = np.array([x, x - radius, x - radius, x + radius, x + radius], dtype=float)
+        py = np.array([y, y - radius, y + radius, y - radius, y + radius], dtype=float)
+        cands = [float(np.min(self(px, py)))]
         ix = (self.x >= x - radius) & (self.x <= x + radius)
         iy = (self.y >= y - radius) & (self.y <= y + radius)
         if ix.any() and iy.any():

@@ -1,7 +1,7 @@
 """Missions: scenarios a glider pilot would recognise, flown with a controller.
 
-``run_mission(glider, mission, controller=None, *, dt_out=None, timeseries_sink=None)``
-flies one mission and returns a :class:`MissionResult`:
+``run_mission(glider, mission, controller=None, *, dt_out=None, timeseries_sink=None,
+environment=None, energy=None)`` flies one mission and returns a :class:`MissionResult`:
 
 * ``timeseries`` - DataFrame, one row every ``dt_out`` s: the columns of
   ``auglab.simulation.simulate`` (t, x, y, z, phi, theta, psi, v1..v3,
@@ -13,18 +13,30 @@ flies one mission and returns a :class:`MissionResult`:
   (``ctl_<name>``) and leg, target_wp, ref_theta, ref_psi [rad].  Units in
   ``timeseries.attrs["units"]``.  With ``timeseries_sink`` the blocks go to the
   sink as they are produced and ``timeseries`` keeps only the columns the
-  summary needs (``engine.METRIC_COLUMNS``).
+  summary and the energy figures need (``engine.METRIC_COLUMNS``).  In a current,
+  x_dot, y_dot, z_dot are the velocity through the water (R v); the ground track is x, y, z.
 * ``events`` - DataFrame (t, kind, detail); kinds: start, inflection,
-  waypoint, saturation, end (its detail is the end reason).
+  waypoint, saturation, altimeter (a dive turned above the seabed), surfacing
+  (waypoint navigation: GPS fix vs plan), ocean (the seabed, a gridded current's
+  box or time span reached: the mission ends), end (its detail is the end reason).
 * ``summary`` - dict of scalars, units in the key names (``_m``, ``_s``,
-  ``_deg``, ``_m_s``, ``_deg_s``, ``_kg``).
-* ``tables`` - per-leg / per-waypoint DataFrames (``legs``, ``waypoints``).
+  ``_deg``, ``_m_s``, ``_deg_s``, ``_kg``, ``_J``, ``_W``), with the energy figures of
+  ``auglab.energy.energy_summary`` merged in (energy_total_J, energy_pump_J,
+  energy_moving_mass_J, energy_rudder_J, energy_hotel_J, pumped_volume_m3,
+  pump_depth_mean_m, dives, energy_per_dive_J, pump_energy_per_dive_J, energy_per_km_J,
+  mean_power_W, battery_usable_J, endurance_days, range_km, dives_per_battery;
+  distance_made_good_m is the mission's own where it reports one).
+* ``tables`` - per-leg / per-waypoint DataFrames (``legs``, ``waypoints``;
+  ``surfacings`` for a waypoint mission that navigates by dead reckoning).
 
 ``mission`` is a spec (``auglab.missions.specs``) or a mapping with ``kind`` in
 :data:`MISSIONS`; ``controller`` an object (``auglab.controllers.base``), a
 mapping with ``kind`` (``auglab.controllers.REGISTRY``) or None (open loop,
-or both PID loops for a waypoint mission).  Everything is checked before the
-first integration step; errors are ConfigError naming the field.
+or both PID loops for a waypoint mission).  ``environment``: None (the seed's
+still water) or anything ``auglab.environment.load_environment`` accepts;
+``energy``: None (``conf/energy/default.yaml``) or that file's mapping (see
+``auglab.missions.ocean``).  Everything is checked before the first integration
+step; errors are ConfigError naming the field.
 """
 from __future__ import annotations
 
@@ -38,7 +50,7 @@ from auglab.errors import ConfigError
 from auglab.missions.specs import RollTurn, Sawtooth, Spiral, Waypoint, kind_of, \
     spec_from_mapping
 
-#: mission kind -> "module:function" flying it: function(glider, spec, controller, dt_out, sink)
+#: mission kind -> "module:function" flying it: function(glider, spec, controller, sink, ocean=)
 MISSIONS = {
     "sawtooth": "auglab.missions.runners:run_sawtooth",
     "spiral": "auglab.missions.runners:run_spiral",
@@ -65,8 +77,14 @@ class MissionResult:
 
 
 def run_mission(glider, mission, controller=None, *, dt_out: float | None = None,
-                timeseries_sink=None) -> MissionResult:
-    """Fly ``mission`` with ``controller`` on ``glider`` (a Glider or a name)."""
+                timeseries_sink=None, environment=None, energy=None) -> MissionResult:
+    """Fly ``mission`` with ``controller`` on ``glider`` (a Glider or a name).
+
+    ``environment``: None (the seed's still water; the run is the seed's, bit for bit) or
+    anything ``auglab.environment.load_environment`` accepts (a shipped name, a YAML path,
+    the plain dict of ``conf/environment/<name>.yaml`` as Hydra composes it, an Environment).
+    ``energy``: None (``conf/energy/default.yaml``) or the mapping of that file.
+    """
     from auglab.controllers import make_controller
     from auglab.glider import load_glider
     if isinstance(glider, (str, dict)) or not hasattr(glider, "actuators"):
@@ -81,8 +99,11 @@ def run_mission(glider, mission, controller=None, *, dt_out: float | None = None
     if controller is None and kind == "waypoint":
         controller = {"kind": "pid_pitch_heading"}
     ctl = make_controller(controller)
+    from auglab.missions.ocean import mission_ocean
+    ocean = mission_ocean(environment, glider, spec, energy, period=float(ctl.period))
     mod, fn = MISSIONS[kind].split(":")
-    return getattr(importlib.import_module(mod), fn)(glider, spec, ctl, timeseries_sink)
+    return getattr(importlib.import_module(mod), fn)(glider, spec, ctl, timeseries_sink,
+                                                     ocean=ocean)
 
 
 def _check_glider_supports(glider, spec, kind: str) -> None:

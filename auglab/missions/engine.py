@@ -13,6 +13,15 @@ with the ``simulate`` columns (t, x, y, z, phi, theta, psi, ..., the inputs
 wp1..delta_dot), the commands (``auglab.actuators.COMMAND_COLUMNS``), the
 controller outputs (``ctl_<name>``) and the mission columns (``leg``,
 ``target_wp``, ``ref_theta``, ``ref_psi`` [rad]) and goes to the sink.
+
+The ocean (``auglab.missions.ocean.MissionOcean``, optional): the plant gets its
+``mass_table``/``current``; its fixed boundary events are added to every ``fly``;
+gridded bathymetry is re-read every ``ocean.bathy_period`` s (the local seabed and
+altimeter events); the run is not integrated past the end of the current's time span.
+An event whose name starts with ``seabed:`` or ``current grid:`` (or the end of the time
+span) ends the mission: ``stop_reason`` is set to the event's name.  An ``altimeter:``
+event is reported through ``altimeter_hit`` (the mission turns the dive into a climb);
+altimeter events are only armed while ``altimeter_armed`` is true (dive legs).
 """
 from __future__ import annotations
 
@@ -32,7 +41,7 @@ MISSION_COLUMNS = ("leg", "target_wp", "ref_theta", "ref_psi")
 #: the columns the mission summaries need (kept in memory when the series streams to a sink)
 METRIC_COLUMNS = ("t", "x", "y", "z", "phi", "theta", "psi", "beta", "speed", "glide_angle",
                   "x_dot", "y_dot", "z_dot", "Omega1", "Omega2", "Omega3", "rp1", "rp2", "mb",
-                  "delta") + MISSION_COLUMNS
+                  "delta", "wp1", "wp2") + MISSION_COLUMNS
 _CMD_UNITS = {"cmd_rp1": "m", "cmd_rp2": "m", "cmd_mb": "kg", "cmd_rudder_deg": "deg",
               "cmd_wp1": "m/s^2", "cmd_wp2": "m/s^2", "cmd_mb_dot": "kg/s", "leg": "1",
               "target_wp": "1", "ref_theta": "rad", "ref_psi": "rad"}
@@ -51,11 +60,18 @@ class Flight:
     """
 
     def __init__(self, glider, x0, controller, *, dt_out=1.0, rtol=1e-8, atol=1e-10,
-                 sink: Callable[[pd.DataFrame], None] | None = None):
+                 sink: Callable[[pd.DataFrame], None] | None = None, ocean=None):
         self.glider = glider
         self.ctl = controller
         self.act = Actuators(glider)
-        self.plant = Plant(glider, x0, dt_out=dt_out, rtol=rtol, atol=atol, sink=self._on_block)
+        self.ocean = ocean if ocean is not None and not ocean.still else None
+        plant_kw = self.ocean.plant if self.ocean is not None else {}
+        self.plant = Plant(glider, x0, dt_out=dt_out, rtol=rtol, atol=atol, sink=self._on_block,
+                           **plant_kw)
+        self.altimeter_armed = True
+        self.altimeter_hit: str | None = None
+        self._local_events: list = []
+        self.next_bathy = math.inf
         self.user_sink = sink
         self.blocks: list[pd.DataFrame] = []
         self.events: list[tuple[float, str, str]] = [(0.0, "start", "mission start")]
@@ -133,25 +149,86 @@ class Flight:
 
     # ------------------------------------------------------------------ flying
     def fly(self, t_stop: float, events=()) -> int | None:
-        """Fly until ``t_stop``, an event (its index is returned) or a guidance stop."""
+        """Fly until ``t_stop``, a mission event (its index in ``events`` is returned), a
+        guidance stop or an ocean event (None; ``stop_reason`` or ``altimeter_hit`` set)."""
         if not math.isfinite(t_stop):
             raise ValueError("t_stop must be finite")
         plant = self.plant
+        n_mission = len(events)
+        oc = self.ocean
+        span_stop = False
+        if oc is not None:
+            if oc.t_end < t_stop:
+                t_stop, span_stop = oc.t_end, True
+            if oc.bathymetry is not None:
+                self._refresh_bathymetry()
+                if self.stop_reason is not None or self.altimeter_hit is not None:
+                    return None
+        all_events = self._events(events)
         while plant.t < t_stop - 1e-12:
-            t1 = min(self.next_sample, t_stop)
+            t1 = min(self.next_sample, t_stop, self.next_bathy)
             for t_end, u in self.act.plan(plant.t, plant.x, t1):
                 self._u_t.append(plant.t)
                 self._u.append(u)
                 self.n_segments += 1
-                ev = plant.advance(t_end, u, events)
+                ev = plant.advance(t_end, u, all_events)
                 if ev is not None:
-                    return ev
+                    if ev < n_mission:
+                        return ev
+                    self._ocean_event(all_events[ev])
+                    return None
+            if plant.t >= self.next_bathy - 1e-9:
+                self._refresh_bathymetry()
+                if self.stop_reason is not None or self.altimeter_hit is not None:
+                    return None
+                all_events = self._events(events)
             if plant.t >= self.next_sample - 1e-9:
                 self.sample()
                 self.next_sample += self.ctl.period
                 if self.stop_reason is not None:
                     return None
+        if span_stop and plant.t >= t_stop - 1e-9:
+            from auglab.environment import CURRENT_GRID
+            self.stop_reason = (f"{CURRENT_GRID}: end of the current's time span "
+                                f"(t = {oc.t_end:g} s)")
+            self.event("ocean", self.stop_reason)
         return None
+
+    # ------------------------------------------------------------------ ocean
+    def _events(self, events):
+        """The mission's events followed by the ocean's (altimeter only while armed)."""
+        if self.ocean is None:
+            return events
+        extra = [e for e in list(self.ocean.events) + self._local_events
+                 if self.altimeter_armed or not e.name.startswith("altimeter:")]
+        return list(events) + extra
+
+    def _ocean_event(self, e) -> None:
+        if e.name.startswith("altimeter:"):
+            self.altimeter_hit = e.name
+            self.event("altimeter", e.name)
+        else:
+            self.stop_reason = e.name
+            self.event("ocean", e.name)
+
+    def _refresh_bathymetry(self) -> None:
+        """Re-read the local seabed; act at once if the glider is already past a level."""
+        oc = self.ocean
+        x = self.plant.x
+        self._local_events = oc.local_events(float(x[4]), float(x[5]))
+        self.next_bathy = self.plant.t + oc.bathy_period
+        for e in self._local_events:
+            if e.name.startswith("altimeter:") and not self.altimeter_armed:
+                continue
+            if float(e.coef @ x) >= e.level:
+                self._ocean_event(e)
+                if self.stop_reason is not None:
+                    return
+
+    def take_altimeter(self) -> str | None:
+        """The altimeter event of the last ``fly`` (cleared), or None."""
+        hit, self.altimeter_hit = self.altimeter_hit, None
+        return hit
 
     # ------------------------------------------------------------------ output
     def _on_block(self, rows: np.ndarray) -> None:

@@ -19,56 +19,90 @@ def _heading_figures(ts) -> dict:
             "heading_error_max_abs_deg": float(np.max(np.abs(err)))}
 
 
-def _result(kind, spec, flight, reason, summary, tables=None):
+def _result(kind, spec, flight, reason, summary, tables=None, ocean=None):
+    from auglab.energy import energy_summary
     from auglab.missions import MissionResult
     ts = flight.timeseries()
+    events = flight.events_table()
     summary = {"mission": kind, "end_reason": reason, **_heading_figures(ts), **summary,
                "controller_samples": flight.n_samples, "input_segments": flight.n_segments,
                "solver_steps": flight.plant.n_steps,
                "saturations": int(sum(1 for e in flight.events if e[1] == "saturation"))}
+    if ocean is not None and ocean.energy_missing is not None:
+        # a glider without energy figures (e.g. built from a mapping): said, not guessed
+        summary["energy_unavailable"] = ocean.energy_missing
+    elif ocean is not None and len(ts) >= 2:
+        energy = energy_summary(ts, events, flight.glider, ocean.env, ocean.energy_cfg)
+        # the mission's own figures win where both report one (distance_made_good_m: the
+        # same quantity, from the start position)
+        summary.update({k: v for k, v in energy.items() if k not in summary})
     return MissionResult(kind=kind, spec=spec, timeseries=ts,
-                         events=flight.events_table(), summary=summary, tables=tables or {})
+                         events=events, summary=summary, tables=tables or {})
 
 
-def _start(glider, spec, ctl, sink, trim, heading_deg, position):
+def _start(glider, spec, ctl, sink, trim, heading_deg, position, ocean=None):
     from auglab.equilibria import glide_state
+    from auglab.missions.ocean import check_start
+    if ocean is not None:
+        check_start(ocean, position)
     x0 = glide_state(glider, trim, position=position, heading_deg=heading_deg)
-    return Flight(glider, x0, ctl, dt_out=spec.dt_out, rtol=spec.rtol, atol=spec.atol, sink=sink)
+    return Flight(glider, x0, ctl, dt_out=spec.dt_out, rtol=spec.rtol, atol=spec.atol, sink=sink,
+                  ocean=ocean)
 
 
-def run_sawtooth(glider, spec, ctl, sink):
+def _leg_trims(glider, spec, ocean, trims):
+    """``trim(diving, z_from, z_to)`` for the legs: the spec's trims in still water, else the
+    trim at the coming leg's mid-depth (``ocean.leg_trim``)."""
+    if ocean is None or ocean.table is None:
+        return lambda diving, z_from, z_to: trims[0] if diving else trims[1]
+    from auglab.missions.ocean import leg_trim
+    return lambda diving, z_from, z_to: leg_trim(ocean, glider, spec, diving, z_from, z_to)
+
+
+def run_sawtooth(glider, spec, ctl, sink, ocean=None):
     trims = spec.check(glider)
-    flight = _start(glider, spec, ctl, sink, trims[0], spec.heading_deg or 0.0,
-                    (0.0, 0.0, spec.start_depth))
-    reason = sawtooth.fly(flight, spec, trims)
+    trim_for = _leg_trims(glider, spec, ocean, trims)
+    first = trim_for(True, spec.start_depth, spec.max_depth)
+    trim_for(False, spec.max_depth, spec.min_depth)          # checked before flying
+    flight = _start(glider, spec, ctl, sink, first, spec.heading_deg or 0.0,
+                    (spec.start[0], spec.start[1], spec.start_depth), ocean)
+    reason, leg_trims = sawtooth.fly(flight, spec, trim_for)
     flight.finish(reason)
     ts, ev = flight.timeseries(), flight.events_table()
-    legs = sawtooth.leg_table(ts, ev, spec, trims)
-    return _result("sawtooth", spec, flight, reason, sawtooth.summary(ts, ev, spec, trims, legs),
-                   {"legs": legs})
+    legs = sawtooth.leg_table(ts, ev, spec, leg_trims)
+    return _result("sawtooth", spec, flight, reason,
+                   sawtooth.summary(ts, ev, spec, sawtooth.first_trims(leg_trims, trims), legs),
+                   {"legs": legs}, ocean)
 
 
-def run_spiral(glider, spec, ctl, sink):
+def run_spiral(glider, spec, ctl, sink, ocean=None):
     from auglab.missions.specs import kind_of
     trims = spec.check(glider)
     flight = _start(glider, spec, ctl, sink, trims[0], spec.heading_deg or 0.0,
-                    (0.0, 0.0, spec.start_depth))
+                    (spec.start[0], spec.start[1], spec.start_depth), ocean)
     reason = spiral.fly(flight, spec, trims)
     flight.finish(reason)
     ts = flight.timeseries()
-    return _result(kind_of(spec), spec, flight, reason, spiral.summary(glider, ts, spec))
+    return _result(kind_of(spec), spec, flight, reason, spiral.summary(glider, ts, spec),
+                   ocean=ocean)
 
 
-def run_waypoint(glider, spec, ctl, sink):
+def run_waypoint(glider, spec, ctl, sink, ocean=None):
     if not getattr(ctl, "uses_heading_ref", False):
         raise ConfigError("controller.kind", type(ctl).__name__,
                           "a waypoint mission needs a heading controller that follows the "
                           "guidance heading (pid_heading or pid_pitch_heading)")
     trims = spec.check(glider)
-    flight = _start(glider, spec, ctl, sink, trims[0], waypoint.initial_heading_deg(spec),
-                    (spec.start[0], spec.start[1], spec.start_depth))
-    reason, guid = waypoint.fly(flight, spec, trims)
+    trim_for = _leg_trims(glider, spec, ocean, trims)
+    first = trim_for(True, spec.start_depth, spec.max_depth)
+    trim_for(False, spec.max_depth, spec.min_depth)
+    flight = _start(glider, spec, ctl, sink, first, waypoint.initial_heading_deg(spec),
+                    (spec.start[0], spec.start[1], spec.start_depth), ocean)
+    reason, guid = waypoint.fly(flight, spec, trim_for, ocean)
     flight.finish(reason)
     ts = flight.timeseries()
     arr, summ = waypoint.tables_and_summary(ts, spec, guid)
-    return _result("waypoint", spec, flight, reason, summ, {"waypoints": arr})
+    tables = {"waypoints": arr}
+    if guid.nav is not None:
+        tables["surfacings"] = guid.nav.table()
+    return _result("waypoint", spec, flight, reason, summ, tables, ocean)

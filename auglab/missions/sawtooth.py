@@ -6,9 +6,15 @@ The glider starts in the steady dive (``glide_state`` of the dive trim) at
 ``steady_glide`` at -/+ glide_angle_deg) is commanded and the controller is
 reset.  The run ends after ``cycles`` legs or after ``duration`` s.
 
+In an ocean (``run_mission(..., environment=)``) the trims track the buoyancy: at each
+inflection the coming leg's trim is ``steady_glide`` of the glider with its displaced mass
+at the leg's mid-depth (``auglab.missions.ocean.leg_trim``); an altimeter event turns a
+dive like max_depth; the seabed, a gridded current's box or time span end the mission.
+
 Leg figures (``tables["legs"]``): the pitch response to the inflection that
 started the leg (overshoot and 0.5 deg settling time against the trim pitch),
-the glide angle and pitch over the settled part, and the depth at which the
+the glide angle and pitch over the settled part, the glide angle over the middle
+half of the leg (``glide_angle_mid_deg``), and the depth at which the
 glider actually turned round after the leg's inflection (the extremum of z).
 """
 from __future__ import annotations
@@ -38,37 +44,60 @@ def time_limit(spec, legs: int) -> float:
     return 4.0 * legs * band / vz + 1000.0
 
 
-def fly(flight, spec, trims):
-    """Fly the sawtooth; returns the end reason."""
-    dive, climb = trims
+def fly(flight, spec, trim_for):
+    """Fly the sawtooth; returns (end reason, {leg: trim}).
+
+    ``trim_for(diving, z_from, z_to)`` gives the trim of a coming leg (the spec's trims in
+    still water; in a stratified ocean the trim at the leg's mid-depth, ``ocean.leg_trim``).
+    An ``altimeter:`` event ends a dive leg like max_depth; ``seabed:``/``current grid:``
+    events end the mission with their name as the reason.
+    """
     ev_dive, ev_climb = yoyo_events(spec)
     t_stop = spec.duration if spec.duration is not None else time_limit(spec, spec.cycles)
     flight.set_aux(leg=1)
-    flight.set_trim(dive)
+    trim = trim_for(True, spec.start_depth, spec.max_depth)
+    trims = {1: trim}
+    flight.altimeter_armed = True
+    flight.set_trim(trim)
     leg = 1
     while True:
         diving = leg % 2 == 1
         ev = flight.fly(t_stop, [ev_dive if diving else ev_climb])
-        if ev is None:
+        if flight.stop_reason is not None:
+            return flight.stop_reason, trims
+        alt = flight.take_altimeter()
+        if ev is None and alt is None:
             if spec.duration is not None and flight.t >= spec.duration - 1e-9:
-                return f"duration {spec.duration:g} s reached"
+                return f"duration {spec.duration:g} s reached", trims
             return (f"time limit {t_stop:.0f} s reached before leg {leg} reached "
-                    f"{'max' if diving else 'min'}_depth")
-        limit = spec.max_depth if diving else spec.min_depth
-        nxt = climb if diving else dive
-        flight.event("inflection", f"leg {leg} ends at depth {flight.x[6]:.4f} m "
-                     f"({'max' if diving else 'min'}_depth {limit:g} m); new trim glide angle "
+                    f"{'max' if diving else 'min'}_depth"), trims
+        z = float(flight.x[6])
+        nxt = trim_for(not diving, z, spec.min_depth if diving else spec.max_depth)
+        where = alt if alt is not None else (
+            f"{'max' if diving else 'min'}_depth {spec.max_depth if diving else spec.min_depth:g} m")
+        flight.event("inflection", f"leg {leg} ends at depth {z:.4f} m "
+                     f"({where}); new trim glide angle "
                      f"{nxt.glide_angle_deg:g} deg, pitch {nxt.pitch_deg:.3f} deg")
         if spec.cycles is not None and leg >= spec.cycles:
-            return f"{spec.cycles} legs completed"
+            return f"{spec.cycles} legs completed", trims
         leg += 1
+        trims[leg] = nxt
+        flight.altimeter_armed = not diving
         flight.set_aux(leg=leg)
         flight.set_trim(nxt)
 
 
-def leg_table(ts: pd.DataFrame, events: pd.DataFrame, spec, trims) -> pd.DataFrame:
-    """One row per leg: times, trim and measured pitch/glide angle, pitch response, turn depth."""
-    dive, climb = trims
+def first_trims(leg_trims: dict, spec_trims):
+    """(dive, climb) trims of the first dive and climb legs flown (the spec's when not flown)."""
+    dive = leg_trims.get(1, spec_trims[0])
+    climb = leg_trims.get(2, spec_trims[1])
+    return dive, climb
+
+
+def leg_table(ts: pd.DataFrame, events: pd.DataFrame, spec, trims: dict) -> pd.DataFrame:
+    """One row per leg: times, trim and measured pitch/glide angle, pitch response, turn depth.
+
+    ``trims`` maps each leg to the trim it flew (``fly``'s second result)."""
     infl = events.loc[events["kind"] == "inflection", "t"].to_numpy()
     t_end_run = float(ts["t"].iloc[-1]) if len(ts) else 0.0
     rows = []
@@ -78,7 +107,7 @@ def leg_table(ts: pd.DataFrame, events: pd.DataFrame, spec, trims) -> pd.DataFra
     ga = np.degrees(ts["glide_angle"].to_numpy())
     z = ts["z"].to_numpy()
     for leg in legs:
-        trim = dive if leg % 2 == 1 else climb
+        trim = trims[leg]
         t0 = 0.0 if leg == 1 else float(infl[leg - 2])
         t1 = float(infl[leg - 1]) if leg - 1 < len(infl) else t_end_run
         sel = (t_arr >= t0) & (t_arr <= t1)
@@ -101,10 +130,18 @@ def leg_table(ts: pd.DataFrame, events: pd.DataFrame, spec, trims) -> pd.DataFra
             "pitch_settled_max_error_deg": float(np.abs(th[settled] - trim.pitch_deg).max())
             if settled.any() else math.nan,
             "glide_angle_deg": float(ga[settled].mean()) if settled.any() else math.nan,
+            "glide_angle_mid_deg": _middle_mean(ga[sel]),
             "depth_limit_m": limit, "turn_depth_m": turn,
             "turn_depth_error_m": abs(turn - limit) if math.isfinite(turn) else math.nan,
         })
     return pd.DataFrame(rows)
+
+
+def _middle_mean(a: np.ndarray) -> float:
+    """Mean over the middle half of a leg's samples (away from both inflection transients;
+    in stratified water the pitch keeps drifting, so it may never settle in the 0.5 deg band)."""
+    n = len(a)
+    return float(a[n // 4: max(3 * n // 4, n // 4 + 1)].mean()) if n else math.nan
 
 
 def summary(ts, events, spec, trims, legs: pd.DataFrame) -> dict:

@@ -42,6 +42,7 @@ class _Common:
     speed: float = 0.3                # glide speed through water [m/s]
     heading_deg: float | None = 0.0   # initial heading [deg]
     start_depth: float = 0.0          # [m]
+    start: list = field(default_factory=lambda: [0.0, 0.0])   # initial (x, y) [m]
     dt_out: float = 1.0               # output interval [s]
     rtol: float = 1e-8
     atol: float = 1e-10
@@ -52,6 +53,7 @@ class _Common:
         self.speed = _num(f"{w}.speed", self.speed, lo=0, hi=10, lo_open=True)
         self.heading_deg = _num(f"{w}.heading_deg", self.heading_deg, lo=-360, hi=360, none=True)
         self.start_depth = _num(f"{w}.start_depth", self.start_depth, lo=0)
+        self.start = _points(f"{w}.start", [self.start])[0]
         self.dt_out = _num(f"{w}.dt_out", self.dt_out, lo=0, lo_open=True, hi=3600)
         self.rtol = _num(f"{w}.rtol", self.rtol, lo=1e-14, hi=1e-2)
         self.atol = _num(f"{w}.atol", self.atol, lo=1e-16, hi=1e-2)
@@ -165,12 +167,16 @@ class Waypoint(_Yoyo):
     ``arrival_radius`` [m] (checked at every controller sample); the mission ends
     at the last one or after ``max_duration`` [s].  ``start`` is the initial
     (x, y) [m]; ``heading_deg: null`` starts heading to the first waypoint.
+    ``current_correction``: at each surfacing estimate the depth-averaged current from
+    the GPS fix against the dead reckoning and steer the heading that cancels it
+    (``auglab.missions.waypoint.Navigator``); false: steer the bearing.
     """
     waypoints: list = field(default_factory=lambda: [[500.0, 0.0]])
     arrival_radius: float = 25.0
     max_duration: float = 40000.0
     start: list = field(default_factory=lambda: [0.0, 0.0])
     heading_deg: float | None = None
+    current_correction: bool = False
 
     def __post_init__(self):
         w = "mission"
@@ -180,11 +186,12 @@ class Waypoint(_Yoyo):
         if not self.waypoints:
             raise ConfigError(f"{w}.waypoints", self.waypoints,
                               "must list at least one (x, y) waypoint [m]")
-        st = _points(f"{w}.start", [self.start])
-        self.start = st[0]
         self.arrival_radius = _num(f"{w}.arrival_radius", self.arrival_radius, lo=0,
                                    lo_open=True)
         self.max_duration = _num(f"{w}.max_duration", self.max_duration, lo=0, lo_open=True)
+        if not isinstance(self.current_correction, bool):
+            raise ConfigError(f"{w}.current_correction", self.current_correction,
+                              "must be true or false")
 
     def check(self, glider):
         self._check_band("mission", glider)

@@ -10,6 +10,10 @@ circle fit (Kasa) of the horizontal track; and compared with
 ``steady_spiral`` for the same inputs (relative errors in the summary).  The
 roll/yaw relation is whatever the dynamics give: nothing about the sign of the
 turn is assumed.
+
+In an ocean the trim stays the one at the start (the spiral is compared with
+``steady_spiral`` of the configured glider); the altimeter, the seabed or a gridded
+current's limits end the run with their reason.
 """
 from __future__ import annotations
 
@@ -29,6 +33,11 @@ def fly(flight, spec, trims):
         from auglab.simulation import LinearEvent
         events = [LinearEvent.depth(spec.max_depth, +1, f"max depth {spec.max_depth:g} m")]
     ev = flight.fly(spec.duration, events)
+    if flight.stop_reason is not None:          # seabed, current grid (box, time span)
+        return flight.stop_reason
+    alt = flight.take_altimeter()
+    if alt is not None:                         # a spiral only dives: the altimeter ends it
+        return alt
     if ev is not None:
         return f"max_depth {spec.max_depth:g} m reached"
     return f"duration {spec.duration:g} s reached"

@@ -140,7 +140,8 @@ def _run_mission(cfg: Mapping, glider, out: Path, summary: dict) -> None:
 
     try:
         result = run_mission(glider, mission, controller, dt_out=cfg.get("dt_out"),
-                             timeseries_sink=sink)
+                             timeseries_sink=sink, environment=cfg.get("environment"),
+                             energy=cfg.get("energy"))
     except BaseException:
         stream.abort()
         raise

@@ -8,6 +8,7 @@ duration: 2000.0          # [s]
 steady_after: 1000.0      # [s]
 max_depth: null           # [m]
 start_depth: 0.0          # [m]
+start: [0.0, 0.0]         # initial (x, y) [m] (x north, y east)
 heading_deg: 0.0          # [deg]
 dt_out: 1.0               # [s]
 rtol: 1.0e-8

@@ -10,6 +10,7 @@ duration: null            # [s]; with cycles, whichever comes first
 min_depth: ${auglab.within_rating:5.0,${glider.depth_rating},0.1}  # upper inflection [m]: 5 m, or 10 % of the rating
 max_depth: ${auglab.within_rating:100.0,${glider.depth_rating}}  # lower inflection [m]: 100 m, or 80 % of the rating
 start_depth: 0.0          # [m], the glider starts in the steady dive
+start: [0.0, 0.0]         # initial (x, y) [m] (x north, y east)
 heading_deg: 0.0          # initial heading [deg]
 dt_out: 1.0               # output interval [s]
 rtol: 1.0e-8
