@@ -49,7 +49,7 @@ def bench_rhs(repeat):
     @njit
     def loop(n, x, u, p, dx, work):
         s = 0.0
-        for i in range(n):
+        for _ in range(n):
             x[10] += 1e-12
             rhs(0.0, x, u, p, dx, work)
             s += dx[10]

@@ -1,6 +1,5 @@
 """Controllers: discrete PID laws, config building, and the heading loop flown on a glider."""
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest

@@ -111,7 +111,7 @@ def test_control_transformation_matches_total_momentum_model(slocum, with_offset
     plant = Plant(g, x0, dt_out=1.0, rtol=1e-11, atol=1e-13)
     t_end = 120.0
     bounds = switches[1:] + [t_end]
-    for ts, te, w in zip(switches, bounds, accels):
+    for te, w in zip(bounds, accels):
         plant.advance(te, input_vector({"wp1": w[0], "wp2": w[1], "wp3": w[2]}))
     ours = plant.output()
 

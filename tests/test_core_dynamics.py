@@ -52,7 +52,7 @@ def test_momenta_conserved_with_moving_mass_driven(slocum):
     # rest -> rest profiles in x and y (piecewise-constant accelerations)
     schedule = [(0, (a, -a, 0)), (5, (-a, a, 0)), (15, (a, -a, 0)), (20, (0, 0, 0)),
                 (40, (0, a, 0)), (50, (0, -a, 0)), (60, (0, 0, 0))]
-    for i, (ts, w) in enumerate(schedule):
+    for i, (_, w) in enumerate(schedule):
         te = schedule[i + 1][0] if i + 1 < len(schedule) else 200.0
         plant.advance(te, input_vector({"wp1": w[0], "wp2": w[1], "wp3": w[2]}))
     rows = plant.output()

@@ -4,7 +4,6 @@ Reference values come from the equilibria (``steady_glide``, ``steady_spiral``),
 independently of the mission code, and from the issue's acceptance criteria (issue 3).
 """
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
