@@ -247,7 +247,8 @@ class Flight:
         df.attrs["units"] = {c: TABLE_UNITS.get(c, _CMD_UNITS.get(c, "")) for c in df.columns}
         if self.user_sink is not None:
             self.user_sink(df)
-            kept = df[[c for c in METRIC_COLUMNS if c in df.columns]]
+            # a real copy: a column selection would keep the whole block alive (copy-on-write)
+            kept = df[[c for c in METRIC_COLUMNS if c in df.columns]].copy()
             kept.attrs["units"] = {c: df.attrs["units"][c] for c in kept.columns}
             self.blocks.append(kept)
         else:
