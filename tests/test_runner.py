@@ -202,3 +202,19 @@ def test_environment_group_and_energy_in_the_summary(tmp_path):
     # the same flight through the water, carried by the current over the ground
     assert abs(ts["still"]["y"]).max() < 1e-9
     assert abs(ts["uniform_current"]["y"]).max() > 1.0
+
+
+def test_slurm_preset_composes_to_the_submitit_slurm_launcher():
+    """The cluster path: hydra/launcher=slurm selects submitit's SlurmLauncher with our settings."""
+    from hydra import compose, initialize_config_dir
+
+    from auglab.glider import config_dir
+    from auglab.runner.resolvers import register_resolvers
+    register_resolvers()
+    with initialize_config_dir(config_dir=str(config_dir()), version_base="1.3"):
+        cfg = compose(config_name="config", return_hydra_config=True,
+                      overrides=["hydra/launcher=slurm", "hydra.launcher.partition=cpu",
+                                 "hydra.launcher.timeout_min=120"])
+    la = cfg.hydra.launcher
+    assert la._target_.endswith("submitit_launcher.SlurmLauncher")
+    assert (la.partition, la.timeout_min, la.cpus_per_task, la.mem_gb) == ("cpu", 120, 1, 4)
