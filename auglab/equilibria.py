@@ -161,12 +161,12 @@ class SteadySpiral:
 
 
 def _spiral_state(glider, unknowns, rp, mb, delta):
-    from auglab.model.frames import quaternion_from_euler
+    from auglab.model.frames import (gravity_direction_body, quaternion_from_euler,
+                                     rotation_from_quaternion)
     v1, v2, v3, w, phi, theta = unknowns
     x = np.zeros(L.NX)
     x[L.Q] = quaternion_from_euler(phi, theta, 0.0)
-    k_body = np.array([-math.sin(theta), math.sin(phi) * math.cos(theta),
-                       math.cos(phi) * math.cos(theta)])
+    k_body = np.array(gravity_direction_body(rotation_from_quaternion(*x[L.Q])))
     x[L.OMEGA] = w * k_body
     x[L.V] = (v1, v2, v3)
     x[L.RP] = rp

@@ -193,31 +193,21 @@ class Plant:
 
 # --------------------------------------------------------------------------- tables
 def derived_outputs(X: np.ndarray) -> dict[str, np.ndarray]:
-    """Euler angles (ZYX), flow angles, speed and glide angle of state rows X (n, NX)."""
-    q = X[:, L.Q]
-    q = q / np.linalg.norm(q, axis=1, keepdims=True)
-    a, b, c, d = q.T
-    r20 = 2 * (b * d - a * c)
-    r21 = 2 * (c * d + a * b)
-    r22 = a * a - b * b - c * c + d * d
-    r10 = 2 * (b * c + a * d)
-    r00 = a * a + b * b - c * c - d * d
-    phi = np.arctan2(r21, r22)
-    theta = np.arcsin(np.clip(-r20, -1.0, 1.0))
-    psi = np.arctan2(r10, r00)
-    v1, v2, v3 = X[:, L.IV], X[:, L.IV + 1], X[:, L.IV + 2]
+    """Euler angles (ZYX), flow angles, speed and glide angle of state rows X (n, NX).
+
+    ``x_dot, y_dot, z_dot`` are R v, the velocity through the water in inertial axes, and the
+    glide angle is that of R v (in still water both are the velocity over the ground).
+    """
+    from auglab.model.frames import euler_from_rotations, rotation_matrices
+    R = rotation_matrices(X[:, L.Q])
+    phi, theta, psi = euler_from_rotations(R)
+    v = X[:, L.V]
+    v1, v2, v3 = v.T
     hv = np.hypot(v1, v3)
     speed = np.hypot(hv, v2)
     alpha = np.arctan2(v3, v1)
     beta = np.arctan2(v2, hv)
-    # inertial velocity R v
-    r01 = 2 * (b * c - a * d)
-    r02 = 2 * (b * d + a * c)
-    r11 = a * a - b * b + c * c - d * d
-    r12 = 2 * (c * d - a * b)
-    xd = r00 * v1 + r01 * v2 + r02 * v3
-    yd = r10 * v1 + r11 * v2 + r12 * v3
-    zd = r20 * v1 + r21 * v2 + r22 * v3
+    xd, yd, zd = np.einsum("nij,nj->ni", R, v).T
     glide = -np.arctan2(zd, np.hypot(xd, yd))
     return {"phi": phi, "theta": theta, "psi": psi, "alpha": alpha, "beta": beta,
             "speed": speed, "glide_angle": glide, "x_dot": xd, "y_dot": yd, "z_dot": zd}

@@ -203,8 +203,9 @@ def test_a_custom_file_anywhere_loads(tmp_path):
     d["mass"]["m_h"] = 42.0
     g = load_glider(str(_write(tmp_path, d)))
     assert g.name == "my_spray" and g.m_bar == 7.0
-    steady_glide(g, -21.8, 0.2693)
-    assert read_info(g).nominal_speed == 0.2693
+    nominal = d["nominal"]
+    steady_glide(g, -nominal["glide_angle_deg"], nominal["speed"])
+    assert read_info(g).nominal_speed == nominal["speed"]  # the file's value is carried
 
 
 @pytest.mark.parametrize("mutate, field", [

@@ -188,6 +188,12 @@ def plot_glide_atlas(df, glider, path: Path) -> Path:
     ax1.legend(fontsize=8)
     ax2.set_ylabel("min damping ratio")
     ax2.set_xlabel("glide angle [deg] (grey: inadmissible)")
+    return _save(fig, path)
+
+
+def _save(fig, path) -> Path:
+    """Lay out, write (110 dpi) and close an atlas figure."""
+    import matplotlib.pyplot as plt
     fig.tight_layout()
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -216,9 +222,4 @@ def plot_spiral_atlas(df, glider, path: Path) -> Path:
     ax2.set_ylabel("turn radius [m] (straight glides not shown)")
     ax2.set_yscale("log")
     ax2.set_xlabel("rudder angle [deg]")
-    fig.tight_layout()
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(fig, path)

@@ -149,15 +149,11 @@ def wrap_angle(a: float) -> float:
 def measure(t: float, x: np.ndarray, heading_ref: float | None = None) -> Measurement:
     """The Measurement of state ``x`` at time ``t`` (noise-free sensors).
 
-    Euler angles (ZYX) and speed as ``auglab.simulation.derived_outputs``,
-    computed with scalar math (this runs at every controller sample).
+    Euler angles (ZYX) from the model's own frame functions (``auglab.model.frames``).
     """
-    a, b, c, d = x[0], x[1], x[2], x[3]
-    n = math.sqrt(a * a + b * b + c * c + d * d)
-    a, b, c, d = a / n, b / n, c / n, d / n
-    phi = math.atan2(2 * (c * d + a * b), a * a - b * b - c * c + d * d)
-    theta = math.asin(min(max(-2 * (b * d - a * c), -1.0), 1.0))
-    psi = math.atan2(2 * (b * c + a * d), a * a + b * b - c * c - d * d)
+    from auglab.model.frames import euler_from_rotation, rotation_from_quaternion
+    phi, theta, psi = euler_from_rotation(
+        rotation_from_quaternion(float(x[0]), float(x[1]), float(x[2]), float(x[3])))
     speed = math.sqrt(x[10] * x[10] + x[11] * x[11] + x[12] * x[12])
     return Measurement(t=float(t), depth=float(x[6]), pitch=theta, roll=phi, heading=psi,
                        speed=speed, x=float(x[4]), y=float(x[5]),

@@ -23,7 +23,7 @@ All functions are compiled with numba; vectors are 3-tuples.
 from auglab.model import layout as L
 from auglab.model._jit import njit
 from auglab.model.frames import (add, cross, dot, gravity_direction_body, hadamard,
-                                 hadamard_inv, matvec, quaternion_rate,
+                                 matvec, quaternion_rate,
                                  rotation_from_quaternion, scale, sub)
 from auglab.model.environment import current_velocity, displaced_mass
 from auglab.model.hydrodynamics import hydrodynamic_force, hydrodynamic_moment
@@ -116,7 +116,7 @@ def hat_D_hat(a, d, b):
 
 
 @njit
-def control_transformation(Mdiag, Jdiag, masses, rs, rdots, ws, om, a0, al0, thr, work):
+def control_transformation(Minv, Jinv, masses, rs, rdots, ws, om, a0, al0, thr, work):
     """Forces u_i on the point masses that give them the accelerations w_i.
 
     Solves the whole block system F u = w - Z (H = F^-1 of the full block
@@ -128,7 +128,6 @@ def control_transformation(Mdiag, Jdiag, masses, rs, rdots, ws, om, a0, al0, thr
     force is zero).  The forces are returned in ``work[3*i:3*i+3, 9]`` for
     mass i = 0 (moving), 1 (ballast), 2 (offset).
     """
-    Jinv = (1.0 / Jdiag[0], 1.0 / Jdiag[1], 1.0 / Jdiag[2])
     slot = (-1, -1, -1)
     n = 0
     for bi in range(3):
@@ -153,7 +152,7 @@ def control_transformation(Mdiag, Jdiag, masses, rs, rdots, ws, om, a0, al0, thr
                 for c in range(3):
                     val = -H[a][c]
                     if a == c:
-                        val += 1.0 / Mdiag[a]
+                        val += Minv[a]
                         if bi == bj:
                             val += 1.0 / masses[bi]
                     work[3 * si + a, 3 * sj + c] = val
@@ -183,6 +182,8 @@ def rhs(t, x, u, p, dx, work):
     g = p[L.P_G]
     Mdiag = (p[L.P_MDIAG], p[L.P_MDIAG + 1], p[L.P_MDIAG + 2])
     Jdiag = (p[L.P_JDIAG], p[L.P_JDIAG + 1], p[L.P_JDIAG + 2])
+    Minv = (p[L.P_MINV], p[L.P_MINV + 1], p[L.P_MINV + 2])   # packed once per run
+    Jinv = (p[L.P_JINV], p[L.P_JINV + 1], p[L.P_JINV + 2])
 
     R = rotation_from_quaternion(x[0], x[1], x[2], x[3])
     k_body = gravity_direction_body(R)
@@ -221,14 +222,14 @@ def rhs(t, x, u, p, dx, work):
                          gravity_moment_of_point_mass(mb, rb, g, k_body)),
                      gravity_moment_of_point_mass(mw, rw, g, k_body)))
     T0 = add(T0, T_ext)
-    a0 = hadamard_inv(Mdiag, F0)
-    al0 = hadamard_inv(Jdiag, T0)
+    a0 = hadamard(Minv, F0)
+    al0 = hadamard(Jinv, T0)
 
     # --- control transformation over the active point masses ----------------
     wp = (u[0], u[1], u[2])
     wb = (u[3], u[4], u[5])
     ww = (u[6], u[7], u[8])
-    control_transformation(Mdiag, Jdiag, (mbar, mb, mw), (rp, rb, rw), (rpd, rbd, rwd),
+    control_transformation(Minv, Jinv, (mbar, mb, mw), (rp, rb, rw), (rpd, rbd, rwd),
                            (wp, wb, ww), om, a0, al0, p[L.P_MB_MIN_ACTIVE], work)
     up = (work[0, 9], work[1, 9], work[2, 9])
     ub = (work[3, 9], work[4, 9], work[5, 9])
@@ -237,8 +238,8 @@ def rhs(t, x, u, p, dx, work):
     ru_sum = add(add(cross(rp, up), cross(rb, ub)), cross(rw, uw))
 
     # --- accelerations (seed eq. 3.1: Omega' = J^-1 T_bar, v' = M^-1 F_bar) ----
-    om_dot = hadamard_inv(Jdiag, sub(T0, ru_sum))
-    v_dot = hadamard_inv(Mdiag, sub(F0, u_sum))
+    om_dot = hadamard(Jinv, sub(T0, ru_sum))
+    v_dot = hadamard(Minv, sub(F0, u_sum))
 
     qd = quaternion_rate(x[0], x[1], x[2], x[3], om, QUATERNION_GAIN)
     dx[0], dx[1], dx[2], dx[3] = qd

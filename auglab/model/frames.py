@@ -49,12 +49,6 @@ def hadamard(d, a):
 
 
 @njit
-def hadamard_inv(d, a):
-    """diag(d)^-1 @ a."""
-    return (a[0] / d[0], a[1] / d[1], a[2] / d[2])
-
-
-@njit
 def matvec(m, a):
     return (dot(m[0], a), dot(m[1], a), dot(m[2], a))
 
@@ -134,3 +128,26 @@ def euler_matrix_J1(phi, theta, psi):
         [sp * ct, cp * cf + sf * st * sp, -cp * sf + st * sp * cf],
         [-st, ct * sf, ct * cf],
     ])
+
+
+# --------------------------------------------------------------------------- arrays (numpy)
+def rotation_matrices(Q):
+    """R (body -> inertial) of quaternion rows Q (n, 4), scalar first, normalised: (n, 3, 3).
+
+    The array form of ``rotation_from_quaternion`` for output tables and drawings.
+    """
+    import numpy as np
+    Q = np.asarray(Q, dtype=float)
+    a, b, c, d = (Q / np.linalg.norm(Q, axis=-1, keepdims=True)).T
+    return np.stack([
+        np.stack([a * a + b * b - c * c - d * d, 2 * (b * c - a * d), 2 * (b * d + a * c)], -1),
+        np.stack([2 * (b * c + a * d), a * a - b * b + c * c - d * d, 2 * (c * d - a * b)], -1),
+        np.stack([2 * (b * d - a * c), 2 * (c * d + a * b), a * a - b * b - c * c + d * d], -1),
+    ], -2)
+
+
+def euler_from_rotations(R):
+    """ZYX Euler angles (phi, theta, psi) of rotation matrices R (n, 3, 3), as three arrays."""
+    import numpy as np
+    return (np.arctan2(R[:, 2, 1], R[:, 2, 2]), np.arcsin(np.clip(-R[:, 2, 0], -1.0, 1.0)),
+            np.arctan2(R[:, 1, 0], R[:, 0, 0]))

@@ -107,4 +107,6 @@ P_CUR_U = 31     # 31:34 uniform current (inertial frame) [m/s]
 P_CTAB_N = 34    # profile: number of depths; grid: unused
 P_CTAB_OFF = 35  # profile: n depths then n u, n v, n w;
 #                  grid: nx, ny, nz, nt, then the axes, then u, v, w as C-ordered (nx, ny, nz, nt) arrays
-NP = 36
+P_MINV = 36      # 36:39 diagonal of M^-1 [1/kg]      (computed once per run by pack)
+P_JINV = 39      # 39:42 diagonal of J^-1 [1/(kg m^2)]
+NP = 42

@@ -29,6 +29,8 @@ def pack(glider, *, hydrodynamics: bool = True, gravity: bool = True,
     p[L.P_MW] = glider.m_w
     p[L.P_MDIAG:L.P_MDIAG + 3] = glider.M
     p[L.P_JDIAG:L.P_JDIAG + 3] = glider.J
+    p[L.P_MINV:L.P_MINV + 3] = 1.0 / np.asarray(glider.M)
+    p[L.P_JINV:L.P_JINV + 3] = 1.0 / np.asarray(glider.J)
     h, r = glider.hydro, glider.rudder
     p[L.P_KL0], p[L.P_KL], p[L.P_KBETA] = h.K_L0, h.K_L, h.K_beta
     p[L.P_KD0], p[L.P_KD] = h.K_D0, h.K_D

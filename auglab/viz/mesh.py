@@ -184,10 +184,8 @@ def blade_rotation(delta):
 
 def rotation_matrix(q) -> np.ndarray:
     """Rotation matrix (body -> inertial) of a scalar-first quaternion (q0, q1, q2, q3), normalised."""
-    a, b, c, d = np.asarray(q, dtype=float) / np.linalg.norm(q)
-    return np.array([[a * a + b * b - c * c - d * d, 2 * (b * c - a * d), 2 * (b * d + a * c)],
-                     [2 * (b * c + a * d), a * a - b * b + c * c - d * d, 2 * (c * d - a * b)],
-                     [2 * (b * d - a * c), 2 * (c * d + a * b), a * a - b * b - c * c + d * d]])
+    from auglab.model.frames import rotation_matrices
+    return rotation_matrices(np.asarray(q, dtype=float)[None, :])[0]
 
 
 def posed_parts(mesh: GliderMesh, position, quaternion, delta: float = 0.0, scale: float = 1.0):
