@@ -8,6 +8,7 @@ defaults:
   - environment: still     # the water: still (the seed), uniform_current, stratified, ...
   - energy: default        # pump, actuator and hotel energy, battery
   - override hydra/launcher: local
+  - override hydra/sweeper: auglab   # validates one job per distinct config structure
   - _self_
 
 task: mission            # mission | stability

@@ -184,7 +184,7 @@ def run_job(cfg: Mapping, out_dir, *, overrides=(), job_name: str | None = None)
     ``cfg["resume"]`` true and a complete job already in ``out_dir``, nothing is
     run and the existing summary is returned.
     """
-    from auglab.outputs import provenance, write_table
+    from auglab.outputs import provenance
 
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -228,12 +228,27 @@ def run_job(cfg: Mapping, out_dir, *, overrides=(), job_name: str | None = None)
             summary["viz_error"] = f"{type(e).__name__}: {e}"
     summary.update(status=status, message=message,
                    wall_time_s=time.perf_counter() - t_wall)
+    return _write_summary(out, summary)
+
+
+def _write_summary(out: Path, summary: dict) -> dict:
+    """Write the one-row ``summary.parquet`` (last, atomically); return the row."""
+    from auglab.outputs import write_table
     summary.setdefault("sim_time_s", np.nan)
     row = {k: (json.dumps(v) if isinstance(v, (list, dict, tuple)) else v) for k, v in summary.items()}
     df = pd.DataFrame([row])
     df = arrow_safe(df)
     write_table(out / "summary.parquet", df)
     return row
+
+
+def write_failed_job(out_dir, *, overrides=(), job_name: str | None = None, message: str) -> dict:
+    """Record a job that could not report itself (its process died): status failed."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    summary = {"job": job_name or out.name, **parse_overrides(overrides),
+               "status": "failed", "message": message, "wall_time_s": np.nan}
+    return _write_summary(out, summary)
 
 
 def _write_yaml(path: Path, data) -> None:

@@ -148,11 +148,23 @@ def _stride_index(n: int, max_points: int) -> np.ndarray:
     return np.unique(np.r_[np.arange(0, n, int(np.ceil(n / max_points))), n - 1])
 
 
-def _figure():
-    """A new Agg figure of FIGSIZE_IN at DPI (no pyplot: no global figure registry)."""
+#: fixed margins (figure fractions) of the figure kinds: a layout engine ("constrained")
+#: would draw every figure twice to measure its labels, half the cost of a PNG
+MARGINS = {
+    "timeseries": dict(left=0.09, right=0.98, bottom=0.08, top=0.93, hspace=0.12, wspace=0.22),
+    "timeseries2": dict(left=0.08, right=0.98, bottom=0.08, top=0.93, hspace=0.15, wspace=0.22),
+    "tracks": dict(left=0.08, right=0.98, bottom=0.07, top=0.91, hspace=0.32, wspace=0.22),
+    "3d": dict(left=0.0, right=1.0, bottom=0.02, top=0.95),
+}
+
+
+def _figure(kind: str):
+    """A new Agg figure of FIGSIZE_IN at DPI with the fixed margins of ``kind`` (no pyplot:
+    no global figure registry)."""
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=FIGSIZE_IN, dpi=DPI, layout="constrained")
+    fig = Figure(figsize=FIGSIZE_IN, dpi=DPI)
+    fig.subplots_adjust(**MARGINS[kind])
     return fig
 
 
@@ -195,8 +207,8 @@ def _column_scale(df, col: str) -> float:
 
 def _timeseries_figure(df, panels: list[Panel], title: str, events, meta,
                        overlays: dict | None = None):
-    fig = _figure()
     ncols = 1 if len(panels) <= 5 else 2          # more panels: two columns
+    fig = _figure("timeseries" if ncols == 1 else "timeseries2")
     nrows = int(np.ceil(len(panels) / ncols))
     grid = fig.subplots(nrows, ncols, sharex=True, squeeze=False)
     axes = grid.T.ravel()[:len(panels)] if ncols > 1 else grid[:, 0]
@@ -238,7 +250,7 @@ def _timeseries_figure(df, panels: list[Panel], title: str, events, meta,
 
 
 def _tracks_figure(df, chosen: list[str], events, meta):
-    fig = _figure()
+    fig = _figure("tracks")
     x, y, z = (np.asarray(df[c], dtype=float) for c in ("x", "y", "z"))
     idx = _stride_index(len(x), MAX_POINTS)
     if len(chosen) == 3:
@@ -301,7 +313,7 @@ def _trajectory3d_figure(df, events, meta, n_gliders: int = 5):
     from auglab.viz.mesh import glider_mesh, posed_parts
     from auglab.viz.rerun_log import glider_geometry
 
-    fig = _figure()
+    fig = _figure("3d")
     ax = fig.add_subplot(projection="3d")
     x, y, z = (np.asarray(df[c], dtype=float) for c in ("x", "y", "z"))
     idx = _stride_index(len(x), MAX_POINTS)

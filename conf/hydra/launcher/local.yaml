@@ -1,6 +1,5 @@
-# Local parallel sweeps: one job per core (joblib / loky processes).
+# Local parallel sweeps: one spawned worker process per core, each job composed in its
+# worker (auglab's launcher: auglab/runner/launch.py).  n_jobs: 1 runs the jobs in-process.
 defaults:
-  - joblib
+  - auglab
 n_jobs: -1
-backend: loky
-verbose: 5        # joblib prints "Done k out of n" as jobs finish

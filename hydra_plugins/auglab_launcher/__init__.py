@@ -1,0 +1,1 @@
+"""auglab's Hydra plugins: the sweeper and launcher of ``auglab.runner.launch``."""
