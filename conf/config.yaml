@@ -25,7 +25,7 @@ glider_file: null        # a user's glider YAML (python -m auglab glider=/path/m
 viz:
   rerun: true            # write trajectory.rrd per run (and sweep.rrd per sweep)
   max_rows: 200000       # thin longer runs in the recording (the Parquet time series keeps every row)
-plot: [3D, tracks, attitude, masses]   # PNGs: a list of figures or seed -p names, all (ten figures) or none
+plot: [overview]         # PNGs: overview (one page), a list of figures or seed -p names (3D, tracks, attitude, ...), all (eleven figures) or none
 
 hydra:
   run:

@@ -33,7 +33,7 @@ def test_the_readme_command_runs_a_parallel_sweep(tmp_path):
     assert [("rudder=15" in j.name, "rudder=25" in j.name) for j in jobs] == [(True, False), (False, True)]
     for j in jobs:
         for f in ("timeseries.parquet", "events.parquet", "summary.parquet", "config.yaml",
-                  "provenance.json", "trajectory.rrd"):
+                  "provenance.json", "trajectory.rrd", "plots/overview.png"):
             assert (j / f).is_file(), (j, f)
         assert not list(j.glob(".*tmp*")), "temporary files left behind"
     df = pd.read_parquet(sweep / "summary.parquet")

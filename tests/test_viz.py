@@ -521,6 +521,30 @@ def test_run_plots_all(run, tmp_path):
         assert (px < 128).mean() > 0.005, f"{p.name} has almost no ink"
 
 
+def test_overview_figure_draws_the_run(run):
+    """The default page: each panel draws the run's own samples, in display units."""
+    from auglab.viz.plots import MAX_POINTS, _overview_figure
+
+    df, events, meta = run
+    assert len(df) <= MAX_POINTS        # every sample drawn: compare the lines with the table
+    fig = _overview_figure(df, events, meta)
+    axes = {a.get_title(): a for a in fig.axes}
+    assert set(axes) == {"plan view", "depth", "pitch and roll", "heading",
+                         "moving mass position", "ballast mass"}
+    plan = axes["plan view"].lines[0]
+    np.testing.assert_array_equal(plan.get_xdata(), df["x"].to_numpy())
+    np.testing.assert_array_equal(plan.get_ydata(), df["y"].to_numpy())
+    np.testing.assert_array_equal(axes["depth"].lines[0].get_ydata(), df["z"].to_numpy())
+    assert axes["depth"].yaxis_inverted(), "depth grows downwards"
+    np.testing.assert_allclose(axes["pitch and roll"].lines[0].get_ydata(),
+                               np.degrees(df["theta"].to_numpy()), rtol=1e-12)
+    np.testing.assert_allclose(axes["pitch and roll"].lines[1].get_ydata(),
+                               np.degrees(df["phi"].to_numpy()), rtol=1e-12)
+    np.testing.assert_allclose(axes["moving mass position"].lines[0].get_ydata(),
+                               100.0 * df["rp1"].to_numpy(), rtol=1e-12)
+    np.testing.assert_array_equal(axes["ballast mass"].lines[0].get_ydata(), df["mb"].to_numpy())
+
+
 def test_run_plots_selection_and_none(run, tmp_path):
     from auglab.viz import write_run_plots
 
@@ -589,3 +613,42 @@ def test_logging_1e5_samples_is_cheap_compared_with_simulating_them(glider, tmp_
 def _read_rows(path, entity):
     return sum(ch.num_rows for ch in RrdReader(path).stream()
                if ch.entity_path == entity and not ch.is_static)
+
+
+def test_a_single_run_draws_its_pictures_in_a_helper_process(tmp_path):
+    """python -m auglab (one run): the recording and the PNG come from the helper process
+    (auglab.viz.render); a picture that cannot be drawn is reported, the results stay."""
+    from tests.test_runner import auglab
+
+    auglab(["mission=spiral", "rudder=25", f"hydra.run.dir={tmp_path / 'a'}"], tmp_path)
+    a = tmp_path / "a"
+    assert (a / "trajectory.rrd").stat().st_size > 10_000
+    size, px = _png(a / "plots" / "overview.png")
+    assert size == (1000, 750) and px.var() > 100.0
+    s = pd.read_parquet(a / "summary.parquet").iloc[0]
+    assert s["status"] == "ok" and "viz_error" not in s.index
+
+    p = auglab(["mission=spiral", "rudder=25", "plot=[overview,warp_speed]", "viz.rerun=false",
+                f"hydra.run.dir={tmp_path / 'b'}"], tmp_path)
+    s = pd.read_parquet(tmp_path / "b" / "summary.parquet").iloc[0]
+    assert s["status"] == "ok", p.stderr
+    assert "plot" in s["viz_error"] and "warp_speed" in s["viz_error"], s["viz_error"]
+    assert (tmp_path / "b" / "timeseries.parquet").is_file()
+
+
+def test_the_helper_process_draws_what_the_in_process_path_draws(tmp_path):
+    from auglab.viz.render import RenderProcess, render_run
+    from tests.test_runner import auglab
+
+    auglab(["mission=spiral", "rudder=15", "plot=none", "viz.rerun=false",
+            f"hydra.run.dir={tmp_path / 'run'}"], tmp_path)
+    req = {"out": str(tmp_path / "run"), "rerun": False, "plot": ["tracks", "overview"],
+           "max_rows": None, "meta": {"glider": "slocum", "mission": "spiral"}}
+    with RenderProcess(rerun=False) as rp:
+        child = sorted(p.name for p in rp.render(req))
+    a = {p.name: _png(p)[1] for p in (tmp_path / "run" / "plots").glob("*.png")}
+    parent = sorted(p.name for p in render_run(req))
+    b = {p.name: _png(p)[1] for p in (tmp_path / "run" / "plots").glob("*.png")}
+    assert child == parent == ["overview.png", "tracks.png"]
+    for k in a:                              # the same pixels: the same code drew them
+        np.testing.assert_array_equal(a[k], b[k])

@@ -56,6 +56,38 @@ def read_table(path) -> pd.DataFrame:
     return pd.read_parquet(path)
 
 
+def read_thinned(path, max_rows: int | None) -> pd.DataFrame:
+    """The table at ``path``; with more than ``max_rows`` rows, every k-th row and the last.
+
+    k = ceil((n - 1) / (max_rows - 1)), the rows ``auglab.viz`` keeps when it thins a
+    recording.  Read row group by row group: memory holds the kept rows and one row
+    group, however long the run.
+    """
+    import math
+
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    f = pq.ParquetFile(path)
+    n = f.metadata.num_rows
+    if max_rows is None or n <= max_rows:
+        return f.read().to_pandas()
+    if int(max_rows) < 2:
+        from auglab.errors import ConfigError
+        raise ConfigError("max_rows", max_rows, "None or an integer >= 2")
+    k = math.ceil((n - 1) / (int(max_rows) - 1))
+    parts, start = [], 0
+    for i in range(f.num_row_groups):
+        rg = f.read_row_group(i)
+        m = rg.num_rows
+        take = list(range((-start) % k, m, k))
+        if start + m == n and (n - 1 - start) not in take:
+            take.append(n - 1 - start)
+        parts.append(rg.take(pa.array(take, type=pa.int64())))
+        start += m
+    return pa.concat_tables(parts).to_pandas()
+
+
 class ParquetStream:
     """Append DataFrame blocks to one Parquet file as row groups; ``close()`` publishes it.
 

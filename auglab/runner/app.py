@@ -27,7 +27,20 @@ def task_function(cfg) -> dict:
     out = Path(hc.runtime.output_dir)
     overrides = list(hc.overrides.task)
     name = hc.job.override_dirname or out.name
-    row = run_job(_to_dict(cfg), out, overrides=overrides, job_name=name)
+    d = _to_dict(cfg)
+    renderer = None
+    if hc.mode == RunMode.RUN:
+        # a single run: its pictures are drawn in a helper process that imports the plotting
+        # stack while the run is simulated (a sweep's jobs draw in-process: every core is busy)
+        from auglab.viz.render import RenderProcess, wants_pictures
+        from auglab.runner.job import job_is_complete, viz_request
+        if wants_pictures(viz_request(d, out)) and not (d.get("resume") and job_is_complete(out)):
+            renderer = RenderProcess(rerun=bool(dict(d.get("viz") or {}).get("rerun", True)))
+    try:
+        row = run_job(d, out, overrides=overrides, job_name=name, renderer=renderer)
+    finally:
+        if renderer is not None:
+            renderer.close()
     status = row.get("status")
     tag = "resumed" if row.get("resumed") else status
     msg = f"[auglab] {name or 'run'}: {tag}"

@@ -155,30 +155,37 @@ def _run_mission(cfg: Mapping, glider, out: Path, summary: dict) -> None:
     summary["sim_time_s"] = float(metrics.get("sim_time_s", metrics.get("duration_s", np.nan)))
 
 
-def _visualise(cfg: Mapping, out: Path, glider, summary: dict) -> None:
+def viz_request(cfg: Mapping, out: Path, glider=None) -> dict:
+    """What pictures the job asks for (``auglab.viz.render``'s request: JSON-able)."""
     viz = dict(cfg.get("viz") or {})
-    plot = cfg.get("plot", "all")
-    want_rrd = bool(viz.get("rerun", True))
-    want_png = plot not in (None, "none", [], ["none"])
-    if not (want_rrd or want_png) or not (out / "timeseries.parquet").is_file():
-        return
-    ts = pd.read_parquet(out / "timeseries.parquet")
-    ev = pd.read_parquet(out / "events.parquet") if (out / "events.parquet").is_file() else None
-    meta = {"glider": glider.name, "length": glider.length, "radius": glider.radius,
-            "mission": dict(cfg.get("mission") or {}).get("kind"),
-            "waypoints": dict(cfg.get("mission") or {}).get("waypoints")}
+    mission = dict(cfg.get("mission") or {})
+    meta = {"mission": mission.get("kind"), "waypoints": mission.get("waypoints")}
+    if glider is not None:
+        meta.update(glider=glider.name, length=glider.length, radius=glider.radius)
     seabed = dict(cfg.get("environment") or {}).get("seabed") or {}
     if isinstance(seabed, dict) and seabed.get("depth") is not None:
         meta["seabed_depth"] = seabed.get("depth")
-    import auglab.viz as viz_mod
-    if want_rrd:
-        viz_mod.write_recording(out / "trajectory.rrd", ts, ev, meta, max_rows=viz.get("max_rows"))
-    if want_png:
-        viz_mod.write_run_plots(out / "plots", ts, ev, which=plot, meta=meta)
+    return {"out": str(out), "rerun": bool(viz.get("rerun", True)), "plot": cfg.get("plot", "all"),
+            "max_rows": viz.get("max_rows"), "meta": meta}
 
 
-def run_job(cfg: Mapping, out_dir, *, overrides=(), job_name: str | None = None) -> dict:
+def _visualise(cfg: Mapping, out: Path, glider, renderer=None) -> None:
+    from auglab.viz.render import render_run, wants_pictures
+    request = viz_request(cfg, out, glider)
+    if not wants_pictures(request):
+        return
+    if renderer is not None:
+        renderer.render(request)
+    else:
+        render_run(request)
+
+
+def run_job(cfg: Mapping, out_dir, *, overrides=(), job_name: str | None = None,
+            renderer=None) -> dict:
     """Run the job described by the resolved config ``cfg`` into ``out_dir``.
+
+    ``renderer``: an ``auglab.viz.render.RenderProcess`` to draw the pictures in (a single
+    run starts one with the run); None draws them in this process.
 
     Returns the summary row (also written as ``summary.parquet``).  With
     ``cfg["resume"]`` true and a complete job already in ``out_dir``, nothing is
@@ -223,7 +230,7 @@ def run_job(cfg: Mapping, out_dir, *, overrides=(), job_name: str | None = None)
         summary["traceback"] = traceback.format_exc(limit=6)
     if status == "ok" and glider is not None:
         try:
-            _visualise(cfg, out, glider, summary)
+            _visualise(cfg, out, glider, renderer)
         except Exception as e:  # noqa: BLE001 - pictures must not lose the results
             summary["viz_error"] = f"{type(e).__name__}: {e}"
     summary.update(status=status, message=message,

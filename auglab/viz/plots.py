@@ -5,6 +5,8 @@ v1, v2, v3, rp1, rp2, rp3, mb, phi, theta, psi]`` (seed section 4.1). Here each
 name selects a panel; panels are grouped into figures (one PNG per figure,
 only the selected panels drawn):
 
+    overview.png          overview              (one page: plan view, depth, pitch and
+                                                roll, heading, moving mass, ballast)
     trajectory_3d.png     3D
     tracks.png            xz, yz, xy            (x-z, y-z, x-y tracks)
     position.png          x, y, z
@@ -72,6 +74,7 @@ _P = [
 PANELS = {p.name: p for p in _P}
 
 FIGURES = (
+    ("overview", "overview", ("overview",)),
     ("trajectory_3d", "3-D trajectory", ("3d",)),
     ("tracks", "tracks", ("xz", "yz", "xy")),
     ("position", "position", ("x", "y", "z")),
@@ -155,6 +158,7 @@ MARGINS = {
     "timeseries2": dict(left=0.08, right=0.98, bottom=0.08, top=0.93, hspace=0.15, wspace=0.22),
     "tracks": dict(left=0.08, right=0.98, bottom=0.07, top=0.91, hspace=0.32, wspace=0.22),
     "3d": dict(left=0.0, right=1.0, bottom=0.02, top=0.95),
+    "overview": dict(left=0.08, right=0.98, bottom=0.07, top=0.92, hspace=0.42, wspace=0.22),
 }
 
 
@@ -296,6 +300,68 @@ def _tracks_figure(df, chosen: list[str], events, meta):
     return fig
 
 
+def _overview_figure(df, events, meta):
+    """One page of a run: plan view, depth, pitch and roll, heading, moving mass, ballast.
+
+    Two-dimensional axes only (no 3-D projection, no mesh): the cheap default figure.
+    """
+    fig = _figure("overview")
+    ax = fig.subplots(3, 2, squeeze=False)
+    t = np.asarray(df["t"], dtype=float)
+    t_unit, t_div = time_unit(t)
+    tp = t / t_div
+    tev = _event_times(events) / t_div
+    x, y, z = (np.asarray(df[c], dtype=float) for c in ("x", "y", "z"))
+    idx = _stride_index(len(x), MAX_POINTS)
+    plan = ax[0, 0]
+    plan.plot(x[idx], y[idx], lw=1.0, color="C0")
+    plan.plot(x[0], y[0], "o", color="C2", ms=5, label="start")
+    plan.plot(x[-1], y[-1], "s", color="C3", ms=5, label="end")
+    wps = _waypoints(meta)
+    if len(wps):
+        plan.plot(wps[:, 0], wps[:, 1], "x--", color="C3", ms=7, lw=0.8, label="waypoints")
+    plan.set_aspect("equal", adjustable="datalim")
+    plan.set_xlabel("$x$ [m]")
+    plan.set_ylabel("$y$ [m]")
+    plan.set_title("plan view", fontsize=10)
+    plan.legend(loc="best", fontsize=7)
+
+    def series(a, cols, title, unit, invert=False, wrap=False, bottom=False):
+        for c, lab, scale in cols:
+            if c not in df:
+                continue
+            v = np.asarray(df[c], dtype=float) * scale
+            i = _minmax_index(v, MAX_POINTS)
+            a.plot(tp[i], break_wraps(v[i]) if wrap else v[i], lw=1.1, label=lab)
+        for te in tev:
+            a.axvline(te, color="C3", lw=0.6, alpha=0.35)
+        a.set_title(title, fontsize=10)
+        a.set_ylabel(f"[{unit}]")
+        if bottom:
+            a.set_xlabel(f"time $t$ [{t_unit}]")
+        if invert:
+            a.invert_yaxis()
+        if wrap:
+            a.set_ylim(-185, 185)
+            a.set_yticks([-180, -90, 0, 90, 180])
+        if len(cols) > 1:
+            a.legend(loc="best", fontsize=7)
+
+    series(ax[0, 1], [("z", "depth $z$", 1.0)], "depth", "m", invert=True)
+    series(ax[1, 0], [("theta", r"pitch $\theta$", DEG), ("phi", r"roll $\phi$", DEG)],
+           "pitch and roll", "deg")
+    series(ax[1, 1], [("psi", r"heading $\psi$", DEG)], "heading", "deg", wrap=True)
+    series(ax[2, 0], [("rp1", "$r_{p1}$", 100.0), ("rp2", "$r_{p2}$", 100.0)],
+           "moving mass position", "cm", bottom=True)
+    series(ax[2, 1], [("mb", "$m_b$", 1.0)], "ballast mass", "kg", bottom=True)
+    for a in (ax[0, 1], ax[1, 0], ax[1, 1], ax[2, 0]):
+        a.sharex(ax[2, 1])
+    for a in ax.ravel():
+        a.grid(True, alpha=0.3)
+    fig.suptitle(_title(meta, "overview"))
+    return fig
+
+
 def _waypoints(meta) -> np.ndarray:
     from auglab.viz.rerun_log import _waypoints as wp
     return wp(meta)
@@ -418,7 +484,9 @@ def write_run_plots(out_dir, timeseries, events=None, which="all", meta=None) ->
         if not sel:
             continue
         fig = None
-        if fname == "trajectory_3d":
+        if fname == "overview":
+            fig = _overview_figure(df, events, meta)
+        elif fname == "trajectory_3d":
             fig = _trajectory3d_figure(df, events, meta)
         elif fname == "tracks":
             fig = _tracks_figure(df, sel, events, meta)

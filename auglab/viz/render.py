@@ -1,0 +1,152 @@
+"""A run's pictures (the rerun recording and the PNGs), in-process or in a helper process.
+
+``render_run(request)`` does the work: it reads the run's ``timeseries.parquet`` back
+(thinned to ``max_rows``, so memory stays bounded however long the run) and its
+``events.parquet``, and writes ``trajectory.rrd`` and ``plots/*.png``.  A request is a
+plain JSON-able dict::
+
+    {"out": job directory, "rerun": bool, "plot": "all" | "none" | [names],
+     "max_rows": int | None, "meta": {glider, length, radius, mission, waypoints, ...}}
+
+``RenderProcess`` runs the same function in a helper process (``python -m
+auglab.viz.render``), started when a single run starts: the helper imports pandas,
+pyarrow, rerun and matplotlib (about a second) while the run is simulated, then
+waits for the request on its stdin.  Sweep jobs render in-process: there every core
+already runs a job, and the worker's imports serve all its jobs.
+"""
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+
+def wants_pictures(request: dict | None) -> bool:
+    """Does ``request`` ask for a recording or a PNG?"""
+    if not request:
+        return False
+    plot = request.get("plot")
+    return bool(request.get("rerun")) or plot not in (None, "none", [], ["none"])
+
+
+def render_run(request: dict) -> list[Path]:
+    """Write the recording and the PNGs asked for by ``request``; returns the paths written."""
+    import pandas as pd
+
+    from auglab.outputs.parquet import read_thinned
+
+    out = Path(request["out"])
+    if not wants_pictures(request) or not (out / "timeseries.parquet").is_file():
+        return []
+    ts = read_thinned(out / "timeseries.parquet", request.get("max_rows"))
+    ev = pd.read_parquet(out / "events.parquet") if (out / "events.parquet").is_file() else None
+    meta = dict(request.get("meta") or {})
+    written = []
+    if request.get("rerun"):
+        from auglab.viz.rerun_log import write_recording
+        written.append(write_recording(out / "trajectory.rrd", ts, ev, meta,
+                                       max_rows=request.get("max_rows")))
+    plot = request.get("plot")
+    if plot not in (None, "none", [], ["none"]):
+        from auglab.viz.plots import write_run_plots
+        written.extend(write_run_plots(out / "plots", ts, ev, which=plot, meta=meta))
+    return written
+
+
+def _preload(request_rerun: bool = True) -> None:
+    """Import the plotting stack (what ``render_run`` will need)."""
+    import pandas  # noqa: F401
+    import pyarrow.parquet  # noqa: F401
+
+    import auglab.viz.plots  # noqa: F401
+    import auglab.viz.rerun_log  # noqa: F401
+    import matplotlib.backends.backend_agg  # noqa: F401
+    import matplotlib.figure  # noqa: F401
+    if request_rerun:
+        import rerun  # noqa: F401
+    _warm_up_matplotlib()
+
+
+def _warm_up_matplotlib() -> None:
+    """Draw a small figure with the text kinds of the real ones (tick labels, mathtext):
+    the first draw of a process loads the fonts and the mathtext parser (~0.5 s)."""
+    from matplotlib.figure import Figure
+    fig = Figure(figsize=(2, 2), dpi=50)
+    ax = fig.subplots()
+    ax.plot([0, 1], [0, 1])
+    ax.set_xlabel(r"time $t$ [s]")
+    ax.set_ylabel(r"pitch $\theta$ [deg]")
+    ax.set_title("warm-up")
+    ax.legend(["x"], fontsize=7)
+    fig.canvas.draw()
+
+
+class RenderProcess:
+    """``render_run`` in a helper process started now; ``render(request)`` hands it the job.
+
+    The helper imports the plotting stack while the caller simulates.  ``render`` waits
+    for it and raises RuntimeError with the helper's message if it failed; ``close``
+    (also on ``with`` exit) ends a helper that was given nothing to do.
+    """
+
+    def __init__(self, *, rerun: bool = True):
+        import auglab
+        root = str(Path(auglab.__file__).resolve().parents[1])
+        env = dict(os.environ)
+        env["PYTHONPATH"] = os.pathsep.join([root] + [p for p in env.get("PYTHONPATH", "").split(
+            os.pathsep) if p])
+        env.setdefault("MPLBACKEND", "Agg")
+        args = [sys.executable, "-m", "auglab.viz.render"] + ([] if rerun else ["--no-rerun"])
+        self.proc = subprocess.Popen(args, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                                     stderr=subprocess.PIPE, text=True, env=env)
+
+    def render(self, request: dict, timeout: float = 3600.0) -> list[Path]:
+        out, err = self.proc.communicate(json.dumps(request) + "\n", timeout=timeout)
+        reply = None
+        for line in reversed(out.strip().splitlines()):
+            try:
+                reply = json.loads(line)
+                break
+            except json.JSONDecodeError:
+                continue
+        if self.proc.returncode != 0 or not isinstance(reply, dict) or "error" in reply:
+            msg = reply.get("error") if isinstance(reply, dict) else None
+            raise RuntimeError(msg or f"the rendering process exited with code "
+                               f"{self.proc.returncode}: {err.strip()[-2000:]}")
+        return [Path(p) for p in reply.get("written", [])]
+
+    def close(self) -> None:
+        if self.proc.poll() is None:
+            try:
+                self.proc.communicate("", timeout=10)     # EOF: nothing to render
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.communicate()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
+def main(argv=None) -> int:
+    """The helper process: preload, read one JSON request from stdin, render, reply on stdout."""
+    argv = sys.argv[1:] if argv is None else argv
+    _preload(request_rerun="--no-rerun" not in argv)
+    line = sys.stdin.readline()
+    if not line.strip():
+        return 0                                    # closed without a job
+    try:
+        written = render_run(json.loads(line))
+    except Exception as e:  # noqa: BLE001 - reported to the parent, which records it
+        print(json.dumps({"error": f"{type(e).__name__}: {e}"}), flush=True)
+        return 0
+    print(json.dumps({"written": [str(p) for p in written]}), flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
