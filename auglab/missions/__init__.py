@@ -12,8 +12,10 @@ environment=None, energy=None)`` flies one mission and returns a :class:`Mission
   the channel takes the other kind of command), the controller outputs
   (``ctl_<name>``) and leg, target_wp, ref_theta, ref_psi [rad].  Units in
   ``timeseries.attrs["units"]``.  With ``timeseries_sink`` the blocks go to the
-  sink as they are produced and ``timeseries`` keeps only the columns the
-  summary and the energy figures need (``engine.METRIC_COLUMNS``).  In a current,
+  sink as they are produced and are not kept: ``timeseries`` is then an empty frame
+  with the ``engine.METRIC_COLUMNS`` (the sink has the series).  Either way the summary
+  and the tables are computed as the blocks are produced (``auglab.missions.stream``),
+  so a streamed run's memory does not grow with its length.  In a current,
   x_dot, y_dot, z_dot are the velocity through the water (R v); the ground track is x, y, z.
 * ``events`` - DataFrame (t, kind, detail); kinds: start, inflection,
   waypoint, saturation, altimeter (a dive turned above the seabed), surfacing

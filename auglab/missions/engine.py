@@ -12,7 +12,10 @@ Output rows arrive from the plant in blocks; each block becomes a DataFrame
 with the ``simulate`` columns (t, x, y, z, phi, theta, psi, ..., the inputs
 wp1..delta_dot), the commands (``auglab.actuators.COMMAND_COLUMNS``), the
 controller outputs (``ctl_<name>``) and the mission columns (``leg``,
-``target_wp``, ``ref_theta``, ``ref_psi`` [rad]) and goes to the sink.
+``target_wp``, ``ref_theta``, ``ref_psi`` [rad]) and goes to the sink, then to the
+accumulators of the summaries (``auglab.missions.stream``: ``Flight.stats`` and those the
+mission adds with ``add_accumulator``).  Without a sink the blocks are also kept (the
+in-process ``timeseries``); with one nothing that grows with the run is kept.
 
 The ocean (``auglab.missions.ocean.MissionOcean``, optional): the plant gets its
 ``mass_table``/``current``; its fixed boundary events are added to every ``fly``;
@@ -34,11 +37,12 @@ import pandas as pd
 
 from auglab.actuators import COMMAND_COLUMNS, Actuators
 from auglab.controllers.base import Command, measure, merge
+from auglab.missions.stream import RunStats
 from auglab.model import layout as L
 from auglab.simulation import TABLE_UNITS, Plant, state_table
 
 MISSION_COLUMNS = ("leg", "target_wp", "ref_theta", "ref_psi")
-#: the columns the mission summaries need (kept in memory when the series streams to a sink)
+#: the columns the mission summaries read (those of the empty ``timeseries`` with a sink)
 METRIC_COLUMNS = ("t", "x", "y", "z", "phi", "theta", "psi", "beta", "speed", "glide_angle",
                   "x_dot", "y_dot", "z_dot", "Omega1", "Omega2", "Omega3", "rp1", "rp2", "mb",
                   "delta", "wp1", "wp2") + MISSION_COLUMNS
@@ -55,25 +59,33 @@ class Flight:
     glider, x0 : the glider and the initial state
     controller : an object with ``period``, ``reset``, ``update`` (controllers.base)
     dt_out : output interval [s]
-    sink : called with each DataFrame block of the time series (optional); with a
-        sink only the ``METRIC_COLUMNS`` are kept in memory (for the summary)
+    sink : called with each DataFrame block of the time series (optional); without a
+        sink the blocks are kept for ``timeseries()``, with one no rows are kept (the
+        summaries come from the accumulators, which see every block either way)
+    block_rows : rows of output buffered before a block is handed on (the plant's buffer)
     """
 
     def __init__(self, glider, x0, controller, *, dt_out=1.0, rtol=1e-8, atol=1e-10,
-                 sink: Callable[[pd.DataFrame], None] | None = None, ocean=None):
+                 sink: Callable[[pd.DataFrame], None] | None = None, ocean=None,
+                 block_rows: int = 16384):
         self.glider = glider
         self.ctl = controller
         self.act = Actuators(glider)
         self.ocean = ocean if ocean is not None and not ocean.still else None
         plant_kw = self.ocean.plant if self.ocean is not None else {}
         self.plant = Plant(glider, x0, dt_out=dt_out, rtol=rtol, atol=atol, sink=self._on_block,
-                           **plant_kw)
+                           buffer_rows=block_rows, **plant_kw)
         self.altimeter_armed = True
         self.altimeter_hit: str | None = None
         self._local_events: list = []
         self.next_bathy = math.inf
         self.user_sink = sink
-        self.blocks: list[pd.DataFrame] = []
+        self.blocks: list[pd.DataFrame] = []      # only without a sink
+        self.stats = RunStats()
+        self.accumulators: list = [self.stats]
+        self.energy = None          # the run's EnergyAccumulator, when it measures energy
+        self.peak_rows_held = 0
+        self._units: dict[str, str] = {}
         self.events: list[tuple[float, str, str]] = [(0.0, "start", "mission start")]
         self.baseline = Command()
         self.aux = {"leg": 0.0, "target_wp": math.nan, "ref_theta": math.nan, "ref_psi": math.nan}
@@ -231,6 +243,15 @@ class Flight:
         return hit
 
     # ------------------------------------------------------------------ output
+    def add_accumulator(self, acc):
+        """Feed ``acc`` (``add(block)``, ``rows_held()``) every block from now on; returns it."""
+        self.accumulators.append(acc)
+        return acc
+
+    def rows_held(self) -> int:
+        """Output rows held in memory: kept blocks (no sink) and the accumulators' buffers."""
+        return sum(len(b) for b in self.blocks) + sum(a.rows_held() for a in self.accumulators)
+
     def _on_block(self, rows: np.ndarray) -> None:
         t = rows[:, 0]
         ut = np.asarray(self._u_t) if self._u_t else np.zeros(1)
@@ -245,14 +266,15 @@ class Flight:
         df = pd.concat([df, extra], axis=1)
         df["leg"] = df["leg"].astype(np.int64)
         df.attrs["units"] = {c: TABLE_UNITS.get(c, _CMD_UNITS.get(c, "")) for c in df.columns}
+        if not self._units:
+            self._units = dict(df.attrs["units"])
         if self.user_sink is not None:
             self.user_sink(df)
-            # a real copy: a column selection would keep the whole block alive (copy-on-write)
-            kept = df[[c for c in METRIC_COLUMNS if c in df.columns]].copy()
-            kept.attrs["units"] = {c: df.attrs["units"][c] for c in kept.columns}
-            self.blocks.append(kept)
-        else:
+        for acc in self.accumulators:
+            acc.add(df)
+        if self.user_sink is None:
             self.blocks.append(df)
+        self.peak_rows_held = max(self.peak_rows_held, self.rows_held())
         # the logs before the last entry used by this block are no longer needed
         keep_u = max(int(iu[-1]), 0)
         keep_c = max(int(ic[-1]), 0)
@@ -267,8 +289,15 @@ class Flight:
         self.plant.flush()
 
     def timeseries(self) -> pd.DataFrame:
+        """The whole series without a sink; with one (it has them all), an empty frame with
+        the ``METRIC_COLUMNS`` (and their units)."""
         if not self.blocks:
-            return pd.DataFrame()
+            cols = list(METRIC_COLUMNS)
+            df = pd.DataFrame({c: np.empty(0, dtype=np.int64 if c == "leg" else float)
+                               for c in cols})
+            df.attrs["units"] = {c: self._units.get(c, TABLE_UNITS.get(c, _CMD_UNITS.get(c, "")))
+                                 for c in cols}
+            return df
         df = pd.concat(self.blocks, ignore_index=True)
         df.attrs["units"] = dict(self.blocks[0].attrs["units"])
         return df

@@ -1,4 +1,10 @@
-"""The flying functions behind ``run_mission``: set up, fly, measure (one per kind)."""
+"""The flying functions behind ``run_mission``: set up, fly, measure (one per kind).
+
+The summaries are streamed: before flying, each run adds its accumulators to the Flight
+(``auglab.missions.stream``; the run's ``RunStats`` is always there, the energy figures'
+``EnergyAccumulator`` when the glider has energy figures, and the mission's own), which
+see every output block as it is produced; the summary is read from them at the end.
+"""
 from __future__ import annotations
 
 from auglab.errors import ConfigError
@@ -6,37 +12,22 @@ from auglab.missions import sawtooth, spiral, waypoint
 from auglab.missions.engine import Flight
 
 
-def _heading_figures(ts) -> dict:
-    """Heading error statistics when a heading set-point was in force (ref_psi finite)."""
-    import numpy as np
-    from auglab.missions.metrics import wrap
-    if "ref_psi" not in ts or not np.isfinite(ts["ref_psi"]).any():
-        return {}
-    err = np.degrees(wrap(ts["ref_psi"].to_numpy() - ts["psi"].to_numpy()))
-    err = err[np.isfinite(err)]
-    return {"heading_error_rms_deg": float(np.sqrt(np.mean(err ** 2))),
-            "heading_error_final_deg": float(err[-1]),
-            "heading_error_max_abs_deg": float(np.max(np.abs(err)))}
-
-
 def _result(kind, spec, flight, reason, summary, tables=None, ocean=None):
-    from auglab.energy import energy_summary
     from auglab.missions import MissionResult
-    ts = flight.timeseries()
     events = flight.events_table()
-    summary = {"mission": kind, "end_reason": reason, **_heading_figures(ts), **summary,
-               "controller_samples": flight.n_samples, "input_segments": flight.n_segments,
-               "solver_steps": flight.plant.n_steps,
+    summary = {"mission": kind, "end_reason": reason, **flight.stats.heading_figures(),
+               **summary, "controller_samples": flight.n_samples,
+               "input_segments": flight.n_segments, "solver_steps": flight.plant.n_steps,
                "saturations": int(sum(1 for e in flight.events if e[1] == "saturation"))}
     if ocean is not None and ocean.energy_missing is not None:
         # a glider without energy figures (e.g. built from a mapping): said, not guessed
         summary["energy_unavailable"] = ocean.energy_missing
-    elif ocean is not None and len(ts) >= 2:
-        energy = energy_summary(ts, events, flight.glider, ocean.env, ocean.energy_cfg)
+    elif flight.energy is not None and flight.stats.n >= 2:
+        energy = flight.energy.result()
         # the mission's own figures win where both report one (distance_made_good_m: the
         # same quantity, from the start position)
         summary.update({k: v for k, v in energy.items() if k not in summary})
-    return MissionResult(kind=kind, spec=spec, timeseries=ts,
+    return MissionResult(kind=kind, spec=spec, timeseries=flight.timeseries(),
                          events=events, summary=summary, tables=tables or {})
 
 
@@ -46,8 +37,13 @@ def _start(glider, spec, ctl, sink, trim, heading_deg, position, ocean=None):
     if ocean is not None:
         check_start(ocean, position)
     x0 = glide_state(glider, trim, position=position, heading_deg=heading_deg)
-    return Flight(glider, x0, ctl, dt_out=spec.dt_out, rtol=spec.rtol, atol=spec.atol, sink=sink,
-                  ocean=ocean)
+    flight = Flight(glider, x0, ctl, dt_out=spec.dt_out, rtol=spec.rtol, atol=spec.atol,
+                    sink=sink, ocean=ocean)
+    if ocean is not None and ocean.energy_missing is None:
+        from auglab.energy import EnergyAccumulator
+        flight.energy = flight.add_accumulator(
+            EnergyAccumulator(glider, ocean.env, ocean.energy_cfg))
+    return flight
 
 
 def _leg_trims(glider, spec, ocean, trims):
@@ -66,13 +62,13 @@ def run_sawtooth(glider, spec, ctl, sink, ocean=None):
     trim_for(False, spec.max_depth, spec.min_depth)          # checked before flying
     flight = _start(glider, spec, ctl, sink, first, spec.heading_deg or 0.0,
                     (spec.start[0], spec.start[1], spec.start_depth), ocean)
-    reason, leg_trims = sawtooth.fly(flight, spec, trim_for)
+    legs = flight.add_accumulator(sawtooth.LegStats(spec, flight.events))
+    reason, leg_trims = sawtooth.fly(flight, spec, trim_for, legs.trims)
     flight.finish(reason)
-    ts, ev = flight.timeseries(), flight.events_table()
-    legs = sawtooth.leg_table(ts, ev, spec, leg_trims)
-    return _result("sawtooth", spec, flight, reason,
-                   sawtooth.summary(ts, ev, spec, sawtooth.first_trims(leg_trims, trims), legs),
-                   {"legs": legs}, ocean)
+    table = legs.table()
+    summ = sawtooth.summary(flight.stats, flight.events_table(), spec,
+                            sawtooth.first_trims(leg_trims, trims), table)
+    return _result("sawtooth", spec, flight, reason, summ, {"legs": table}, ocean)
 
 
 def run_spiral(glider, spec, ctl, sink, ocean=None):
@@ -80,11 +76,11 @@ def run_spiral(glider, spec, ctl, sink, ocean=None):
     trims = spec.check(glider)
     flight = _start(glider, spec, ctl, sink, trims[0], spec.heading_deg or 0.0,
                     (spec.start[0], spec.start[1], spec.start_depth), ocean)
+    stats = flight.add_accumulator(spiral.SpiralStats(spec))
     reason = spiral.fly(flight, spec, trims)
     flight.finish(reason)
-    ts = flight.timeseries()
-    return _result(kind_of(spec), spec, flight, reason, spiral.summary(glider, ts, spec),
-                   ocean=ocean)
+    return _result(kind_of(spec), spec, flight, reason,
+                   spiral.summary(glider, flight.stats, stats, spec), ocean=ocean)
 
 
 def run_waypoint(glider, spec, ctl, sink, ocean=None):
@@ -98,10 +94,11 @@ def run_waypoint(glider, spec, ctl, sink, ocean=None):
     trim_for(False, spec.max_depth, spec.min_depth)
     flight = _start(glider, spec, ctl, sink, first, waypoint.initial_heading_deg(spec),
                     (spec.start[0], spec.start[1], spec.start_depth), ocean)
-    reason, guid = waypoint.fly(flight, spec, trim_for, ocean)
+    guid = waypoint.guidance(flight, spec, ocean)
+    stats = flight.add_accumulator(waypoint.WaypointStats(spec, guid.arrivals))
+    reason, guid = waypoint.fly(flight, spec, trim_for, ocean, guid)
     flight.finish(reason)
-    ts = flight.timeseries()
-    arr, summ = waypoint.tables_and_summary(ts, spec, guid)
+    arr, summ = waypoint.tables_and_summary(flight.stats, stats, spec, guid)
     tables = {"waypoints": arr}
     if guid.nav is not None:
         tables["surfacings"] = guid.nav.table()

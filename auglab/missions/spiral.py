@@ -21,7 +21,7 @@ import math
 
 import numpy as np
 
-from auglab.missions.metrics import circle_fit, slope
+from auglab.missions.metrics import CircleFit, LineFit, Moments, Unwrap
 
 
 def fly(flight, spec, trims):
@@ -43,39 +43,86 @@ def fly(flight, spec, trims):
     return f"duration {spec.duration:g} s reached"
 
 
-def summary(glider, ts, spec) -> dict:
-    """Measured steady spiral values vs ``steady_spiral`` (units in key names)."""
+class SpiralStats:
+    """The steady-state measurements of a spiral, streamed over the samples t >= steady_after.
+
+    Means (and the sample standard deviations, ddof 1) of roll, pitch, sideslip [deg], speed,
+    horizontal speed through the water hypot(x_dot, y_dot), z_dot [m/s]
+    (``metrics.Moments``); the yaw rate = least-squares slope of the unwrapped heading
+    (``metrics.Unwrap``, ``metrics.LineFit``); turns = |psi_last - psi_first| / 2 pi of the
+    unwrapped heading; the turn centre and radius from the Kasa circle fit of the horizontal
+    track (``metrics.CircleFit``: power sums; the rms radial residual needs the distances
+    from the final centre, so the fit keeps the steady samples' x, y - 16 bytes a sample,
+    bounded by the steady part of the spiral, not by the whole run).  With fewer than 10
+    steady samples (the run ended first) the figures are NaN.
+    """
+
+    def __init__(self, spec):
+        self.spec = spec
+        self.m = {k: Moments() for k in ("phi", "theta", "beta", "speed", "hs", "z_dot")}
+        self.unwrap = Unwrap()
+        self.line = LineFit()
+        self.circle = CircleFit(keep_points=True)
+        self.psi_first = self.psi_last = math.nan
+        self.n = 0
+
+    def add(self, block) -> None:
+        t = block["t"].to_numpy(dtype=float)
+        s = t >= self.spec.steady_after
+        if not s.any():
+            return
+        t = t[s]
+
+        def col(name):
+            return block[name].to_numpy(dtype=float)[s]
+        for k in ("phi", "theta", "beta"):
+            self.m[k].add(np.degrees(col(k)))
+        self.m["speed"].add(col("speed"))
+        self.m["hs"].add(np.hypot(col("x_dot"), col("y_dot")))
+        self.m["z_dot"].add(col("z_dot"))
+        psi = self.unwrap.add(col("psi"))
+        if self.n == 0:
+            self.psi_first = float(psi[0])
+        self.psi_last = float(psi[-1])
+        self.line.add(t, psi)
+        self.circle.add(col("x"), col("y"))
+        self.n += t.size
+
+    def rows_held(self) -> int:
+        return self.circle.rows_held()
+
+
+def summary(glider, run, stats: SpiralStats, spec) -> dict:
+    """Measured steady spiral values vs ``steady_spiral`` (units in key names).
+
+    ``run``: the flight's ``RunStats``; ``stats``: the :class:`SpiralStats` of the run."""
     from auglab.equilibria import steady_spiral
-    s = ts[ts["t"] >= spec.steady_after]
-    if len(s) < 10:
-        # the run ended (max_depth) before the steady part: measure nothing, say so
-        s = ts.iloc[:0].reindex(range(3))
-    t = s["t"].to_numpy()
-    psi = np.unwrap(s["psi"].to_numpy())
-    if np.isfinite(t).all():
-        yaw_rate = math.degrees(slope(t, psi))
-        xc, yc, r, resid = circle_fit(s["x"].to_numpy(), s["y"].to_numpy())
+    enough = stats.n >= 10      # else the run ended (max_depth) before the steady part
+    nan = math.nan
+    m = stats.m
+    if enough:
+        yaw_rate = math.degrees(stats.line.slope())
+        xc, yc, r, resid = stats.circle.result()
     else:
-        yaw_rate = xc = yc = r = resid = math.nan
-    hs = np.hypot(s["x_dot"].to_numpy(), s["y_dot"].to_numpy())
+        yaw_rate = xc = yc = r = resid = nan
     meas = {
-        "roll_deg": float(np.degrees(s["phi"]).mean()),
-        "pitch_deg": float(np.degrees(s["theta"]).mean()),
-        "sideslip_deg": float(np.degrees(s["beta"]).mean()),
-        "speed_m_s": float(s["speed"].mean()),
+        "roll_deg": m["phi"].mean_value() if enough else nan,
+        "pitch_deg": m["theta"].mean_value() if enough else nan,
+        "sideslip_deg": m["beta"].mean_value() if enough else nan,
+        "speed_m_s": m["speed"].mean_value() if enough else nan,
         "yaw_rate_deg_s": yaw_rate,
         "radius_m": r,
-        "horizontal_speed_m_s": float(hs.mean()),
-        "sink_rate_m_s": float(s["z_dot"].mean()),
+        "horizontal_speed_m_s": m["hs"].mean_value() if enough else nan,
+        "sink_rate_m_s": m["z_dot"].mean_value() if enough else nan,
     }
     out = {f"measured_{k}": v for k, v in meas.items()}
     out.update({"circle_center_x_m": xc, "circle_center_y_m": yc, "circle_fit_rms_m": resid,
-                "turns": abs(float(psi[-1] - psi[0])) / (2 * math.pi),
-                "steady_samples": int(np.isfinite(t).sum()),
-                "steady_after_s": spec.steady_after, "duration_s": float(ts["t"].iloc[-1]),
-                "depth_max_m": float(ts["z"].max()),
-                "roll_std_deg": float(np.degrees(s["phi"]).std()),
-                "pitch_std_deg": float(np.degrees(s["theta"]).std())})
+                "turns": abs(stats.psi_last - stats.psi_first) / (2 * math.pi) if enough else nan,
+                "steady_samples": int(stats.n) if enough else 0,
+                "steady_after_s": spec.steady_after, "duration_s": run.t_last,
+                "depth_max_m": run.depth_max,
+                "roll_std_deg": m["phi"].std() if enough else nan,
+                "pitch_std_deg": m["theta"].std() if enough else nan})
     sp = steady_spiral(glider, -spec.glide_angle_deg, spec.speed, rudder_deg=spec.rudder_deg,
                        rp2=spec.rp2)
     pred = {"roll_deg": sp.roll_deg, "pitch_deg": sp.pitch_deg, "sideslip_deg": sp.sideslip_deg,

@@ -34,7 +34,7 @@ import math
 import numpy as np
 import pandas as pd
 
-from auglab.missions.metrics import cross_track, path_length
+from auglab.missions.metrics import cross_track
 from auglab.missions.sawtooth import yoyo_events
 
 
@@ -175,12 +175,19 @@ def initial_heading_deg(spec) -> float:
     return math.degrees(math.atan2(wy - sy, wx - sx))
 
 
-def fly(flight, spec, trim_for, ocean=None):
-    """Fly the route; returns (end reason, Guidance).  ``trim_for`` as in ``sawtooth.fly``."""
+def guidance(flight, spec, ocean=None) -> Guidance:
+    """The run's Guidance (with a Navigator when it navigates by dead reckoning)."""
     nav = None
     if spec.current_correction or (ocean is not None and ocean.has_current):
         nav = Navigator(spec, flight.t, flight.x)
-    guid = Guidance(spec, nav)
+    return Guidance(spec, nav)
+
+
+def fly(flight, spec, trim_for, ocean=None, guid: Guidance | None = None):
+    """Fly the route; returns (end reason, Guidance).  ``trim_for`` as in ``sawtooth.fly``;
+    ``guid``: the run's :func:`guidance` (made here by default)."""
+    guid = guidance(flight, spec, ocean) if guid is None else guid
+    nav = guid.nav
     flight.guidance = guid
     ev_dive, ev_climb = yoyo_events(spec)
     flight.set_aux(leg=1, target_wp=0)
@@ -209,42 +216,100 @@ def fly(flight, spec, trim_for, ocean=None):
     return flight.stop_reason, guid
 
 
-def tables_and_summary(ts: pd.DataFrame, spec, guid) -> tuple[pd.DataFrame, dict]:
-    t = ts["t"].to_numpy()
-    x, y = ts["x"].to_numpy(), ts["y"].to_numpy()
-    wps = np.array(spec.waypoints, dtype=float)
-    pts = np.vstack([np.array(spec.start, dtype=float)[None, :], wps])   # start, wp0, wp1, ...
-    # path length along the output samples, and at each arrival
-    seg = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(x), np.diff(y)))])
+class WaypointStats:
+    """Cross-track error and the path length at each arrival, streamed.
+
+    * cross-track error [m]: at every sample flying toward a waypoint (``target_wp`` finite
+      and < the number of waypoints), the signed distance from the route segment
+      (previous waypoint, or the start) -> target (``metrics.cross_track``): mean |.|, rms,
+      max |.| (NaN when no sample was);
+    * ``path_length_m`` of an arrival: the horizontal path length along the output samples
+      (cumulative sum of hypot(dx, dy)) linearly interpolated at the arrival time, as
+      np.interp over the whole series: held at 0 before the first sample and at the total
+      after the last.
+
+    ``arrivals``: the Guidance's list (rows added as waypoints are reached; an arrival is
+    recorded before the samples after it are produced).  Memory: the last sample and one
+    value per arrival.
+    """
+
+    def __init__(self, spec, arrivals: list):
+        self.wps = np.array(spec.waypoints, dtype=float)
+        self.pts = np.vstack([np.array(spec.start, dtype=float)[None, :], self.wps])
+        self.arrivals = arrivals
+        self.path_at: list[float] = []       # path length at arrivals[:len(path_at)]
+        self.n = 0
+        self.last = (math.nan, math.nan, math.nan, 0.0)   # t, x, y, cumulative path
+        self.xte_n = 0
+        self.xte_abs = self.xte_sq = 0.0
+        self.xte_max = -math.inf
+
+    def add(self, block) -> None:
+        t = block["t"].to_numpy(dtype=float)
+        if t.size == 0:
+            return
+        x, y = block["x"].to_numpy(dtype=float), block["y"].to_numpy(dtype=float)
+        if self.n == 0:
+            seg = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(x), np.diff(y)))])
+            tl, sl = t, seg
+        else:
+            t_, x_, y_, s_ = self.last
+            xc, yc = np.r_[x_, x], np.r_[y_, y]
+            sl = np.cumsum(np.r_[s_, np.hypot(np.diff(xc), np.diff(yc))])  # one running sum
+            tl = np.r_[t_, t]
+        while len(self.path_at) < len(self.arrivals):
+            ta = self.arrivals[len(self.path_at)]["t_arrival_s"]
+            if ta > tl[-1]:
+                break
+            self.path_at.append(float(np.interp(ta, tl, sl)))
+        k = block["target_wp"].to_numpy(dtype=float)
+        flying = np.isfinite(k) & (k < len(self.wps))
+        if flying.any():
+            kk = k[flying].astype(int)
+            p = self.pts
+            xte = cross_track(x[flying], y[flying], p[kk, 0], p[kk, 1], p[kk + 1, 0], p[kk + 1, 1])
+            self.xte_n += xte.size
+            self.xte_abs += float(np.sum(np.abs(xte)))
+            self.xte_sq += float(np.sum(xte ** 2))
+            self.xte_max = max(self.xte_max, float(np.max(np.abs(xte))))
+        self.n += t.size
+        self.last = (float(t[-1]), float(x[-1]), float(y[-1]), float(sl[-1]))
+
+    def rows_held(self) -> int:
+        return 0
+
+    def path_lengths(self) -> list[float]:
+        """The path length at every arrival (those after the last sample: the total)."""
+        return self.path_at + [self.last[3]] * (len(self.arrivals) - len(self.path_at))
+
+
+def tables_and_summary(run, stats: WaypointStats, spec, guid) -> tuple[pd.DataFrame, dict]:
+    """The waypoints table and the summary (``run``: the flight's ``RunStats``)."""
+    wps, pts = stats.wps, stats.pts
     cols = ["waypoint", "x_m", "y_m", "t_arrival_s", "distance_at_arrival_m", "depth_m"]
     if guid.nav is not None:
         cols.append("nav_distance_at_arrival_m")
     arr = pd.DataFrame(guid.arrivals, columns=cols)
-    arr["path_length_m"] = np.interp(arr["t_arrival_s"], t, seg) if len(arr) else []
+    arr["path_length_m"] = stats.path_lengths() if len(arr) else []
     arr["leg_time_s"] = np.diff(np.concatenate([[0.0], arr["t_arrival_s"].to_numpy()]))
-    # cross-track error against the route segment being flown
-    k = ts["target_wp"].to_numpy()
-    flying = np.isfinite(k) & (k < len(wps))
-    kk = k[flying].astype(int)
-    xte = cross_track(x[flying], y[flying], pts[kk, 0], pts[kk, 1], pts[kk + 1, 0],
-                      pts[kk + 1, 1]) if flying.any() else np.array([math.nan])
+    n = stats.xte_n
     route = float(np.sum(np.hypot(*np.diff(pts, axis=0).T)))
-    dmg = float(math.hypot(x[-1] - pts[0, 0], y[-1] - pts[0, 1]))
+    dmg = float(math.hypot(run.x_last - pts[0, 0], run.y_last - pts[0, 1]))
     summ = {
         "waypoints": int(len(wps)), "waypoints_reached": int(len(arr)),
         "all_reached": bool(len(arr) == len(wps)),
-        "duration_s": float(t[-1]),
-        "path_length_m": float(path_length(x, y)), "route_length_m": route,
+        "duration_s": run.t_last,
+        "path_length_m": run.path_length, "route_length_m": route,
         "distance_made_good_m": dmg,
         "route_completed_m": float(np.sum(np.hypot(*np.diff(pts[:len(arr) + 1], axis=0).T)))
         if len(arr) else 0.0,
-        "mean_horizontal_speed_m_s": float(np.mean(np.hypot(ts["x_dot"], ts["y_dot"]))),
-        "cross_track_mean_abs_m": float(np.mean(np.abs(xte))),
-        "cross_track_rms_m": float(np.sqrt(np.mean(xte ** 2))),
-        "cross_track_max_abs_m": float(np.max(np.abs(xte))),
+        "mean_horizontal_speed_m_s": run.mean_horizontal_speed,
+        "cross_track_mean_abs_m": stats.xte_abs / n if n else math.nan,
+        "cross_track_rms_m": math.sqrt(stats.xte_sq / n) if n else math.nan,
+        "cross_track_max_abs_m": stats.xte_max if n else math.nan,
         "arrival_distance_max_m": float(arr["distance_at_arrival_m"].max()) if len(arr)
         else math.nan,
-        "depth_min_m": float(ts["z"].min()), "depth_max_m": float(ts["z"].max()),
+        "depth_min_m": run.depth_min, "depth_max_m": run.depth_max,
     }
     if guid.nav is not None:
         summ.update(guid.nav.summary())
