@@ -295,7 +295,9 @@ def test_runner_style_call_with_composed_configs():
                     energy=cfg.get("energy"))
     assert r.summary["end_reason"] == "2 legs completed"
     full = pd.concat(blocks, ignore_index=True)
-    assert len(full) == len(r.timeseries) and "cmd_mb" in full.columns
+    # the blocks carry the whole run; the result keeps no rows (streamed summaries)
+    assert len(r.timeseries) == 0 and "cmd_mb" in full.columns
+    assert r.summary["duration_s"] == full.t.iloc[-1] - full.t.iloc[0]
     for k in ENERGY_KEYS:
         assert np.isfinite(r.summary[k]), k
     # the trims follow the stratification: not the still-water ballast
