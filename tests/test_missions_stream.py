@@ -519,4 +519,5 @@ def test_the_same_accumulators_run_with_and_without_a_sink(monkeypatch, glider):
     b = run_mission(glider, m, timeseries_sink=lambda df: None)
     kinds = [[type(acc).__name__ for acc in f.accumulators] for f in flights]
     assert kinds[0] == kinds[1] == ["RunStats", "EnergyAccumulator", "LegStats"]
-    assert a.summary == b.summary
+    assert a.summary.keys() == b.summary.keys()
+    assert all(_same(v, b.summary[k]) for k, v in a.summary.items())

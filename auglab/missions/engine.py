@@ -85,7 +85,6 @@ class Flight:
         self.accumulators: list = [self.stats]
         self.energy = None          # the run's EnergyAccumulator, when it measures energy
         self.peak_rows_held = 0
-        self._units: dict[str, str] = {}
         self.events: list[tuple[float, str, str]] = [(0.0, "start", "mission start")]
         self.baseline = Command()
         self.aux = {"leg": 0.0, "target_wp": math.nan, "ref_theta": math.nan, "ref_psi": math.nan}
@@ -266,8 +265,6 @@ class Flight:
         df = pd.concat([df, extra], axis=1)
         df["leg"] = df["leg"].astype(np.int64)
         df.attrs["units"] = {c: TABLE_UNITS.get(c, _CMD_UNITS.get(c, "")) for c in df.columns}
-        if not self._units:
-            self._units = dict(df.attrs["units"])
         if self.user_sink is not None:
             self.user_sink(df)
         for acc in self.accumulators:
@@ -295,8 +292,7 @@ class Flight:
             cols = list(METRIC_COLUMNS)
             df = pd.DataFrame({c: np.empty(0, dtype=np.int64 if c == "leg" else float)
                                for c in cols})
-            df.attrs["units"] = {c: self._units.get(c, TABLE_UNITS.get(c, _CMD_UNITS.get(c, "")))
-                                 for c in cols}
+            df.attrs["units"] = {c: TABLE_UNITS.get(c, _CMD_UNITS.get(c, "")) for c in cols}
             return df
         df = pd.concat(self.blocks, ignore_index=True)
         df.attrs["units"] = dict(self.blocks[0].attrs["units"])

@@ -98,7 +98,7 @@ class CircleFit:
     def __init__(self, keep_points: bool = True):
         self.n = 0
         self.origin: tuple[float, float] | None = None
-        self.s = np.zeros(10)   # sums of a, b, aa, bb, ab, aaa, abb, aab, bbb (+ spare)
+        self.s = np.zeros(9)    # sums of a, b, aa, bb, ab, aaa, abb, aab, bbb
         self.keep = keep_points
         self._pts: list[np.ndarray] = []
 
@@ -112,7 +112,7 @@ class CircleFit:
         a, b = x - self.origin[0], y - self.origin[1]
         aa, bb, ab = a * a, b * b, a * b
         self.s += [a.sum(), b.sum(), aa.sum(), bb.sum(), ab.sum(), (aa * a).sum(),
-                   (a * bb).sum(), (aa * b).sum(), (bb * b).sum(), 0.0]
+                   (a * bb).sum(), (aa * b).sum(), (bb * b).sum()]
         self.n += x.size
         if self.keep:
             self._pts.append(np.column_stack([x, y]))
@@ -125,7 +125,7 @@ class CircleFit:
         n = self.n
         if n < 3:
             raise ValueError("a circle fit needs at least three points")
-        sa, sb, saa, sbb, sab, saaa, sabb, saab, sbbb, _ = self.s
+        sa, sb, saa, sbb, sab, saaa, sabb, saab, sbbb = self.s
         ma, mb = sa / n, sb / n
         suu = saa - n * ma * ma
         svv = sbb - n * mb * mb
