@@ -24,7 +24,37 @@ def normalise_argv(argv: list[str]) -> list[str]:
     return (["--multirun"] if flags else []) + out
 
 
+#: Hydra flags that print or inspect instead of running a job
+_NO_JOB_FLAGS = ("--cfg", "-c", "--help", "-h", "--hydra-help", "--info", "-i", "--version",
+                 "--shell-completion", "-sc", "--resolve", "-p", "--package")
+
+
+def early_renderer(argv: list[str]):
+    """A single run's picture helper (``auglab.viz.render.RenderProcess``), started before
+    Hydra composes anything, so its imports overlap all of the run; None for a sweep, a
+    command that runs no job, or ``plot=none viz.rerun=false``.  The job closes it if its
+    composed config draws nothing."""
+    if any(a in ("-m", "--multirun") or a.split("=")[0] in _NO_JOB_FLAGS for a in argv):
+        return None
+    no_rrd = "viz.rerun=false" in argv
+    if no_rrd and "plot=none" in argv:
+        return None
+    from auglab.viz.render import RenderProcess
+    return RenderProcess(rerun=not no_rrd)
+
+
+#: one BLAS/OpenMP thread per process unless the user says otherwise: auglab's matrices are
+#: at most 33 x 33, its parallelism is processes (sweep workers, the picture helper), and idle
+#: BLAS threads spin on the cores the other processes need
+_THREAD_LIMITS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+
+
 def main() -> None:
+    for k in _THREAD_LIMITS:
+        os.environ.setdefault(k, "1")
+    argv = normalise_argv(sys.argv[1:])
+    renderer = early_renderer(argv)
+
     import hydra
 
     from auglab.glider import config_dir
@@ -33,10 +63,18 @@ def main() -> None:
 
     register_resolvers()
 
-    sys.argv = [sys.argv[0]] + normalise_argv(sys.argv[1:])
-    app = hydra.main(config_path=str(config_dir()), config_name="config", version_base="1.3")(
-        task_function)
-    app()
+    def task(cfg):
+        return task_function(cfg, renderer=renderer)
+    task.__module__ = task_function.__module__   # Hydra names the job (and its log) after it
+    task.__name__ = task_function.__name__
+
+    sys.argv = [sys.argv[0]] + argv
+    app = hydra.main(config_path=str(config_dir()), config_name="config", version_base="1.3")(task)
+    try:
+        app()
+    finally:
+        if renderer is not None:
+            renderer.close()
 
 
 if __name__ == "__main__":

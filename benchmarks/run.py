@@ -140,10 +140,12 @@ def main():
     s = bench_spiral(rep)
     rows.append(("2000 s rudder-25 spiral, in-process simulate", f"{s * 1e3:.1f} ms "
                  f"({2000 / s:.2g}x real time)", "<= 10 ms"))
-    rows.append(("python -m auglab mission=spiral rudder=25 (default outputs)",
-                 f"{bench_cli(rep if not args.quick else 2):.2f} s", "<= 3 s"))
-    rows.append(("  same with plot=none viz.rerun=false",
-                 f"{bench_cli(rep if not args.quick else 2, ['plot=none', 'viz.rerun=false']):.2f} s", ""))
+    rc = rep if not args.quick else 2
+    rows.append(("python -m auglab mission=spiral rudder=25 (default: Parquet, rrd, overview PNG)",
+                 f"{bench_cli(rc):.2f} s", "<= 3 s"))
+    rows.append(("  same with plot=none (Parquet + rrd)", f"{bench_cli(rc, ['plot=none']):.2f} s", ""))
+    rows.append(("  same with plot=none viz.rerun=false (Parquet only)",
+                 f"{bench_cli(rc, ['plot=none', 'viz.rerun=false']):.2f} s", ""))
     try:
         wall, peak, legs = bench_sawtooth(args.days)
         wall3, peak3, _ = bench_sawtooth(args.days / 10)

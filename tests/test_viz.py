@@ -652,3 +652,17 @@ def test_the_helper_process_draws_what_the_in_process_path_draws(tmp_path):
     assert child == parent == ["overview.png", "tracks.png"]
     for k in a:                              # the same pixels: the same code drew them
         np.testing.assert_array_equal(a[k], b[k])
+
+
+def test_the_picture_helper_starts_only_for_a_single_run_that_draws():
+    from auglab.__main__ import early_renderer
+
+    for argv in (["--multirun", "rudder=15,25"], ["--cfg", "job"], ["-c", "job"],
+                 ["--help"], ["plot=none", "viz.rerun=false", "rudder=15"]):
+        assert early_renderer(argv) is None, argv
+    r = early_renderer(["mission=spiral", "viz.rerun=false"])
+    try:
+        assert r is not None and not r.rerun
+    finally:
+        r.close()
+    assert r.proc.wait(timeout=60) == 0, "a helper given nothing to draw exits cleanly"

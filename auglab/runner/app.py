@@ -14,8 +14,13 @@ def _to_dict(cfg):
     return d
 
 
-def task_function(cfg) -> dict:
-    """One job: resolve the config, run it into Hydra's output directory."""
+def task_function(cfg, renderer=None) -> dict:
+    """One job: resolve the config, run it into Hydra's output directory.
+
+    ``renderer``: an ``auglab.viz.render.RenderProcess`` started early (``python -m auglab``
+    starts one with the process for a single run); used if the job draws pictures, else
+    closed.
+    """
     from hydra.core.hydra_config import HydraConfig
     from hydra.types import RunMode
 
@@ -28,14 +33,23 @@ def task_function(cfg) -> dict:
     overrides = list(hc.overrides.task)
     name = hc.job.override_dirname or out.name
     d = _to_dict(cfg)
-    renderer = None
     if hc.mode == RunMode.RUN:
         # a single run: its pictures are drawn in a helper process that imports the plotting
         # stack while the run is simulated (a sweep's jobs draw in-process: every core is busy)
-        from auglab.viz.render import RenderProcess, wants_pictures
         from auglab.runner.job import job_is_complete, viz_request
-        if wants_pictures(viz_request(d, out)) and not (d.get("resume") and job_is_complete(out)):
-            renderer = RenderProcess(rerun=bool(dict(d.get("viz") or {}).get("rerun", True)))
+        from auglab.viz.render import RenderProcess, wants_pictures
+        req = viz_request(d, out)
+        if not wants_pictures(req) or (d.get("resume") and job_is_complete(out)):
+            if renderer is not None:
+                renderer.close()
+            renderer = None
+        elif renderer is None or (req["rerun"] and not renderer.rerun):
+            if renderer is not None:
+                renderer.close()
+            renderer = RenderProcess(rerun=req["rerun"])
+    elif renderer is not None:
+        renderer.close()
+        renderer = None
     try:
         row = run_job(d, out, overrides=overrides, job_name=name, renderer=renderer)
     finally:

@@ -70,17 +70,20 @@ def _preload(request_rerun: bool = True) -> None:
 
 
 def _warm_up_matplotlib() -> None:
-    """Draw a small figure with the text kinds of the real ones (tick labels, mathtext):
-    the first draw of a process loads the fonts and the mathtext parser (~0.5 s)."""
-    from matplotlib.figure import Figure
-    fig = Figure(figsize=(2, 2), dpi=50)
-    ax = fig.subplots()
-    ax.plot([0, 1], [0, 1])
-    ax.set_xlabel(r"time $t$ [s]")
-    ax.set_ylabel(r"pitch $\theta$ [deg]")
-    ax.set_title("warm-up")
-    ax.legend(["x"], fontsize=7)
-    fig.canvas.draw()
+    """Draw the default figure (``overview``) once on a few made-up samples: the first draw
+    of a process finds the fonts and parses the mathtext labels (caches the real figure
+    then hits)."""
+    import numpy as np
+    import pandas as pd
+
+    from auglab.viz.plots import _overview_figure
+    t = np.linspace(0.0, 10.0, 11)
+    df = pd.DataFrame({"t": t, "x": t, "y": np.sin(t), "z": t, "theta": 0.1 * t, "phi": 0 * t,
+                       "psi": 0.5 * t, "rp1": 0 * t, "rp2": 0 * t, "mb": 1 + 0 * t})
+    import io
+
+    from auglab.viz.plots import DPI
+    _overview_figure(df, None, {"glider": "warm-up"}).savefig(io.BytesIO(), format="png", dpi=DPI)
 
 
 class RenderProcess:
@@ -99,25 +102,44 @@ class RenderProcess:
             os.pathsep) if p])
         env.setdefault("MPLBACKEND", "Agg")
         args = [sys.executable, "-m", "auglab.viz.render"] + ([] if rerun else ["--no-rerun"])
+        self.rerun = rerun
+        self.done = False
         self.proc = subprocess.Popen(args, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                                      stderr=subprocess.PIPE, text=True, env=env)
 
     def render(self, request: dict, timeout: float = 3600.0) -> list[Path]:
-        out, err = self.proc.communicate(json.dumps(request) + "\n", timeout=timeout)
-        reply = None
-        for line in reversed(out.strip().splitlines()):
+        """Hand ``request`` to the helper; return once it has written the files (its reply),
+        without waiting for its interpreter to shut down."""
+        import threading
+        p = self.proc
+        p.stdin.write(json.dumps(request) + "\n")
+        p.stdin.close()
+        reply: dict | None = None
+        box: list[str] = []
+        reader = threading.Thread(target=lambda: box.append(p.stdout.readline()), daemon=True)
+        reader.start()
+        reader.join(timeout)
+        if box and box[0].strip():
             try:
-                reply = json.loads(line)
-                break
+                reply = json.loads(box[0])
             except json.JSONDecodeError:
-                continue
-        if self.proc.returncode != 0 or not isinstance(reply, dict) or "error" in reply:
+                reply = None
+        self.done = True
+        if not isinstance(reply, dict) or "error" in reply:
             msg = reply.get("error") if isinstance(reply, dict) else None
-            raise RuntimeError(msg or f"the rendering process exited with code "
-                               f"{self.proc.returncode}: {err.strip()[-2000:]}")
-        return [Path(p) for p in reply.get("written", [])]
+            if msg is None:                       # no reply: it died or hung
+                if p.poll() is None:
+                    p.kill()
+                err = p.communicate()[1]
+                msg = (f"the rendering process gave no reply (exit code {p.returncode}): "
+                       f"{(err or '').strip()[-2000:]}")
+            raise RuntimeError(msg)
+        return [Path(x) for x in reply.get("written", [])]
 
     def close(self) -> None:
+        """End a helper given nothing to do (EOF); a helper that replied exits by itself."""
+        if self.done:
+            return
         if self.proc.poll() is None:
             try:
                 self.proc.communicate("", timeout=10)     # EOF: nothing to render
