@@ -80,10 +80,41 @@ def _print_summary(row: dict) -> None:
         print(f"{k:<{width}}  {v}")
 
 
+def _sweep_pictures(config) -> tuple[bool, bool]:
+    """(sweep.rrd wanted, sweep PNGs wanted) from the sweep's config."""
+    return (bool(config.get("viz", {}).get("rerun", True)),
+            config.get("plot", "all") not in ("none", None, []))
+
+
 class SweepSummary(Callback):
-    """At the end of a multirun: the sweep summary, its report, the sweep recording, the exit code."""
+    """At the end of a multirun: the sweep summary, its report, the sweep recording, the exit code.
+
+    The comparison PNGs are drawn by a helper process (``auglab.viz.render``) started with the
+    sweep, while this process writes ``sweep.rrd``.
+    """
+
+    def __init__(self) -> None:
+        self.helper = None
+
+    def __getstate__(self) -> dict:
+        # Hydra's context (with its callbacks) is pickled for the worker processes: the
+        # helper process stays with the launching process
+        return {**self.__dict__, "helper": None}
+
+    def on_multirun_start(self, config, **kwargs) -> None:
+        if _sweep_pictures(config)[1]:
+            from auglab.viz.render import RenderProcess
+            self.helper = RenderProcess(rerun=False)
 
     def on_multirun_end(self, config, **kwargs) -> None:
+        try:
+            self._end(config)
+        finally:
+            if self.helper is not None:
+                self.helper.close()
+                self.helper = None
+
+    def _end(self, config) -> None:
         from auglab.runner.sweep import collect_sweep
         sweep_dir = Path(config.hydra.sweep.dir)
         df = collect_sweep(sweep_dir)
@@ -94,15 +125,25 @@ class SweepSummary(Callback):
             write_report(sweep_dir, df, echo=True)
         except Exception as e:  # noqa: BLE001
             print(f"[auglab] report failed: {e}", file=sys.stderr)
-        if bool(config.get("viz", {}).get("rerun", True)) or config.get("plot", "all") != "none":
-            try:
+        want_rrd, want_png = _sweep_pictures(config)
+        helper, self.helper = self.helper, None
+        try:
+            if want_png and helper is not None:
+                helper.submit({"sweep": str(sweep_dir)})
+            if want_rrd:
                 import auglab.viz as viz
-                if bool(config.get("viz", {}).get("rerun", True)):
-                    viz.write_sweep_recording(sweep_dir)
-                if config.get("plot", "all") != "none":
+                viz.write_sweep_recording(sweep_dir)
+            if want_png:
+                if helper is not None:
+                    helper.wait()
+                else:
+                    import auglab.viz as viz
                     viz.write_sweep_plots(sweep_dir)
-            except Exception as e:  # noqa: BLE001 - pictures must not lose the results
-                print(f"[auglab] sweep visualisation failed: {e}", file=sys.stderr)
+        except Exception as e:  # noqa: BLE001 - pictures must not lose the results
+            print(f"[auglab] sweep visualisation failed: {e}", file=sys.stderr)
+        finally:
+            if helper is not None:
+                helper.close()
         bad = df[df["status"] != "ok"]
         print(f"[auglab] sweep: {len(df) - len(bad)} of {len(df)} jobs ok -> {sweep_dir}",
               file=sys.stderr, flush=True)

@@ -8,11 +8,13 @@ plain JSON-able dict::
     {"out": job directory, "rerun": bool, "plot": "all" | "none" | [names],
      "max_rows": int | None, "meta": {glider, length, radius, mission, waypoints, ...}}
 
+``render`` also takes ``{"sweep": directory}`` (a sweep's comparison PNGs).
 ``RenderProcess`` runs the same function in a helper process (``python -m
 auglab.viz.render``), started when a single run starts: the helper imports pandas,
 pyarrow, rerun and matplotlib (about a second) while the run is simulated, then
 waits for the request on its stdin.  Sweep jobs render in-process: there every core
-already runs a job, and the worker's imports serve all its jobs.
+already runs a job, and the worker's imports serve all its jobs; a sweep starts one helper
+for its comparison PNGs, drawn while the launching process writes ``sweep.rrd``.
 """
 from __future__ import annotations
 
@@ -29,6 +31,15 @@ def wants_pictures(request: dict | None) -> bool:
         return False
     plot = request.get("plot")
     return bool(request.get("rerun")) or plot not in (None, "none", [], ["none"])
+
+
+def render(request: dict) -> list[Path]:
+    """A run's pictures (:func:`render_run`), or a sweep's comparison PNGs for a request
+    ``{"sweep": sweep directory}`` (``auglab.viz.sweep.write_sweep_plots``)."""
+    if "sweep" in request:
+        from auglab.viz.sweep import write_sweep_plots
+        return list(write_sweep_plots(request["sweep"]))
+    return render_run(request)
 
 
 def render_run(request: dict) -> list[Path]:
@@ -110,10 +121,18 @@ class RenderProcess:
     def render(self, request: dict, timeout: float = 3600.0) -> list[Path]:
         """Hand ``request`` to the helper; return once it has written the files (its reply),
         without waiting for its interpreter to shut down."""
+        self.submit(request)
+        return self.wait(timeout)
+
+    def submit(self, request: dict) -> None:
+        """Hand ``request`` (see :func:`render`) to the helper and return at once."""
+        self.proc.stdin.write(json.dumps(request) + "\n")
+        self.proc.stdin.close()
+
+    def wait(self, timeout: float = 3600.0) -> list[Path]:
+        """The files written for the submitted request (RuntimeError if the helper failed)."""
         import threading
         p = self.proc
-        p.stdin.write(json.dumps(request) + "\n")
-        p.stdin.close()
         reply: dict | None = None
         box: list[str] = []
         reader = threading.Thread(target=lambda: box.append(p.stdout.readline()), daemon=True)
@@ -162,7 +181,7 @@ def main(argv=None) -> int:
     if not line.strip():
         return 0                                    # closed without a job
     try:
-        written = render_run(json.loads(line))
+        written = render(json.loads(line))
     except Exception as e:  # noqa: BLE001 - reported to the parent, which records it
         print(json.dumps({"error": f"{type(e).__name__}: {e}"}), flush=True)
         return 0
