@@ -36,11 +36,10 @@ def early_renderer(argv: list[str]):
     composed config draws nothing."""
     if any(a in ("-m", "--multirun") or a.split("=")[0] in _NO_JOB_FLAGS for a in argv):
         return None
-    no_rrd = "viz.rerun=false" in argv
-    if no_rrd and "plot=none" in argv:
+    if "viz.rerun=false" in argv and "plot=none" in argv:
         return None
     from auglab.viz.render import RenderProcess
-    return RenderProcess(rerun=not no_rrd)
+    return RenderProcess("recording" if "plot=none" in argv else "plots")
 
 
 #: one BLAS/OpenMP thread per process unless the user says otherwise: auglab's matrices are
@@ -70,11 +69,38 @@ def main() -> None:
 
     sys.argv = [sys.argv[0]] + argv
     app = hydra.main(config_path=str(config_dir()), config_name="config", version_base="1.3")(task)
+    code: int | str | None = 0
     try:
         app()
+    except SystemExit as e:
+        code = e.code
     finally:
         if renderer is not None:
             renderer.close()
+    fast_exit(code)
+
+
+def fast_exit(code) -> None:
+    """Exit without the interpreter's teardown of numba, LLVM, pandas, scipy and Hydra
+    (~0.5 s of freeing objects, longer than a 2000 s spiral takes to simulate).
+
+    Everything this process wrote is closed by now (files renamed into place, recordings
+    saved); the exit handlers run, logging and the standard streams are flushed, then the
+    process ends with ``code``.
+    """
+    import atexit
+    import logging
+    atexit._run_exitfuncs()
+    logging.shutdown()
+    if isinstance(code, str):                 # sys.exit("message"): printed, status 1
+        print(code, file=sys.stderr)
+        code = 1
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):
+            pass
+    os._exit(int(code or 0))
 
 
 if __name__ == "__main__":

@@ -147,11 +147,17 @@ def main():
     rows.append(("  same with plot=none viz.rerun=false (Parquet only)",
                  f"{bench_cli(rc, ['plot=none', 'viz.rerun=false']):.2f} s", ""))
     try:
-        wall, peak, legs = bench_sawtooth(args.days)
-        wall3, peak3, _ = bench_sawtooth(args.days / 10)
-        rows.append((f"{args.days:g}-day sawtooth 5-1000 m, open loop ({legs} legs)", f"{wall:.2f} s", "<= 15 s"))
-        rows.append(("peak RSS of the process: 1/10 of that mission vs whole",
-                     f"{peak3:.0f} MB vs {peak:.0f} MB", "flat"))
+        walls, peaks = [], []
+        for _ in range(1 if args.quick else 3):
+            wall, peak, legs = bench_sawtooth(args.days)
+            walls.append(wall)
+            peaks.append(peak)
+        _, peak3, _ = bench_sawtooth(args.days / 10)
+        _, peak90, _ = bench_sawtooth(args.days * 3)
+        rows.append((f"{args.days:g}-day sawtooth 5-1000 m, open loop ({legs} legs)",
+                     f"{statistics.median(walls):.2f} s", "<= 15 s"))
+        rows.append(("peak RSS of the process: 1/10, 1 and 3 times that mission",
+                     f"{peak3:.0f} / {statistics.median(peaks):.0f} / {peak90:.0f} MB", "flat"))
     except ImportError as e:
         rows.append(("30-day sawtooth", f"unavailable ({e})", ""))
     if not args.quick:

@@ -82,3 +82,14 @@ def test_a_lost_job_is_recorded_in_its_directory(tmp_path):
     df = collect_sweep(tmp_path)
     assert df.loc[0, "status"] == "failed" and df.loc[0, "rudder"] == 15.0
     assert "died" in df.loc[0, "message"]
+
+
+def test_a_single_run_exits_with_its_status(tmp_path):
+    """The fast exit (no interpreter teardown) keeps the exit code and the results."""
+    bad = auglab(["mission=spiral", "glide_angle_deg=3", f"hydra.run.dir={tmp_path / 'bad'}", *FAST],
+                 tmp_path, check=False)
+    assert bad.returncode == 1
+    assert pd.read_parquet(tmp_path / "bad" / "summary.parquet").loc[0, "status"] == "failed"
+    good = auglab(["mission=spiral", "rudder=20", f"hydra.run.dir={tmp_path / 'good'}", *FAST],
+                  tmp_path, check=False)
+    assert good.returncode == 0 and "status" in good.stdout, "the summary is printed and flushed"

@@ -644,7 +644,7 @@ def test_the_helper_process_draws_what_the_in_process_path_draws(tmp_path):
             f"hydra.run.dir={tmp_path / 'run'}"], tmp_path)
     req = {"out": str(tmp_path / "run"), "rerun": False, "plot": ["tracks", "overview"],
            "max_rows": None, "meta": {"glider": "slocum", "mission": "spiral"}}
-    with RenderProcess(rerun=False) as rp:
+    with RenderProcess("plots") as rp:
         child = sorted(p.name for p in rp.render(req))
     a = {p.name: _png(p)[1] for p in (tmp_path / "run" / "plots").glob("*.png")}
     parent = sorted(p.name for p in render_run(req))
@@ -662,7 +662,23 @@ def test_the_picture_helper_starts_only_for_a_single_run_that_draws():
         assert early_renderer(argv) is None, argv
     r = early_renderer(["mission=spiral", "viz.rerun=false"])
     try:
-        assert r is not None and not r.rerun
+        assert r is not None and r.role == "plots"
     finally:
         r.close()
     assert r.proc.wait(timeout=60) == 0, "a helper given nothing to draw exits cleanly"
+    r = early_renderer(["mission=spiral", "plot=none"])
+    try:
+        assert r is not None and r.role == "recording"
+    finally:
+        r.close()
+
+
+def test_the_helper_and_the_run_share_the_pictures():
+    from auglab.viz.render import split
+    req = {"out": "d", "rerun": True, "plot": ["overview"], "max_rows": None, "meta": {}}
+    theirs, ours = split(req, "plots")
+    assert (theirs["rerun"], theirs["plot"], ours["rerun"], ours["plot"]) == (
+        False, ["overview"], True, "none")
+    theirs, ours = split(req, "recording")
+    assert (theirs["rerun"], theirs["plot"], ours["rerun"], ours["plot"]) == (
+        True, "none", False, ["overview"])

@@ -37,16 +37,14 @@ def task_function(cfg, renderer=None) -> dict:
         # a single run: its pictures are drawn in a helper process that imports the plotting
         # stack while the run is simulated (a sweep's jobs draw in-process: every core is busy)
         from auglab.runner.job import job_is_complete, viz_request
-        from auglab.viz.render import RenderProcess, wants_pictures
+        from auglab.viz.render import RenderProcess, helper_role, wants_pictures
         req = viz_request(d, out)
         if not wants_pictures(req) or (d.get("resume") and job_is_complete(out)):
             if renderer is not None:
                 renderer.close()
             renderer = None
-        elif renderer is None or (req["rerun"] and not renderer.rerun):
-            if renderer is not None:
-                renderer.close()
-            renderer = RenderProcess(rerun=req["rerun"])
+        elif renderer is None:
+            renderer = RenderProcess(helper_role(req))
     elif renderer is not None:
         renderer.close()
         renderer = None
@@ -104,7 +102,7 @@ class SweepSummary(Callback):
     def on_multirun_start(self, config, **kwargs) -> None:
         if _sweep_pictures(config)[1]:
             from auglab.viz.render import RenderProcess
-            self.helper = RenderProcess(rerun=False)
+            self.helper = RenderProcess("plots")
 
     def on_multirun_end(self, config, **kwargs) -> None:
         try:

@@ -170,14 +170,24 @@ def viz_request(cfg: Mapping, out: Path, glider=None) -> dict:
 
 
 def _visualise(cfg: Mapping, out: Path, glider, renderer=None) -> None:
-    from auglab.viz.render import render_run, wants_pictures
+    """Draw the job's pictures: here, or shared with a helper process (``renderer``: it
+    draws its role's part while this process draws the rest)."""
+    from auglab.viz.render import render_run, split, wants_pictures
     request = viz_request(cfg, out, glider)
     if not wants_pictures(request):
         return
-    if renderer is not None:
-        renderer.render(request)
-    else:
+    if renderer is None:
         render_run(request)
+        return
+    theirs, ours = split(request, renderer.role)
+    if wants_pictures(theirs):
+        renderer.submit(theirs)
+    else:
+        renderer.close()
+    if wants_pictures(ours):
+        render_run(ours)
+    if wants_pictures(theirs):
+        renderer.wait()
 
 
 def run_job(cfg: Mapping, out_dir, *, overrides=(), job_name: str | None = None,

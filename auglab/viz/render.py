@@ -9,12 +9,14 @@ plain JSON-able dict::
      "max_rows": int | None, "meta": {glider, length, radius, mission, waypoints, ...}}
 
 ``render`` also takes ``{"sweep": directory}`` (a sweep's comparison PNGs).
-``RenderProcess`` runs the same function in a helper process (``python -m
-auglab.viz.render``), started when a single run starts: the helper imports pandas,
-pyarrow, rerun and matplotlib (about a second) while the run is simulated, then
-waits for the request on its stdin.  Sweep jobs render in-process: there every core
-already runs a job, and the worker's imports serve all its jobs; a sweep starts one helper
-for its comparison PNGs, drawn while the launching process writes ``sweep.rrd``.
+``RenderProcess`` runs ``render`` in a helper process (``python -m auglab.viz.render``)
+with one *role*: ``"plots"`` (it imports matplotlib and draws the overview once on made-up
+samples, so the fonts and mathtext caches are warm) or ``"recording"`` (it imports rerun).
+A single run starts one with the process: its imports overlap the whole run; at the end
+the helper draws its part while the run's process draws the other (:func:`split`).
+Sweep jobs render in-process: there every core already runs a job, and the worker's
+imports serve all its jobs; a sweep starts one helper for its comparison PNGs, drawn while
+the launching process writes ``sweep.rrd``.
 """
 from __future__ import annotations
 
@@ -31,6 +33,24 @@ def wants_pictures(request: dict | None) -> bool:
         return False
     plot = request.get("plot")
     return bool(request.get("rerun")) or plot not in (None, "none", [], ["none"])
+
+
+def helper_role(request: dict) -> str:
+    """The helper's role for ``request``: the PNGs when it has any (the longer part), else
+    the recording."""
+    plot = request.get("plot")
+    return "plots" if plot not in (None, "none", [], ["none"]) else "recording"
+
+
+def split(request: dict, role: str) -> tuple[dict, dict]:
+    """(the helper's part, the caller's part) of ``request`` for a helper of ``role``."""
+    plots = {**request, "rerun": False}
+    recording = {**request, "plot": "none"}
+    if role == "plots":
+        return plots, recording
+    if role == "recording":
+        return recording, plots
+    raise ValueError(f"role = {role!r}: allowed: 'plots', 'recording'")
 
 
 def render(request: dict) -> list[Path]:
@@ -66,18 +86,16 @@ def render_run(request: dict) -> list[Path]:
     return written
 
 
-def _preload(request_rerun: bool = True) -> None:
-    """Import the plotting stack (what ``render_run`` will need)."""
+def _preload(role: str) -> None:
+    """Import what ``render`` will need in ``role`` (and warm matplotlib up for plots)."""
     import pandas  # noqa: F401
     import pyarrow.parquet  # noqa: F401
-
-    import auglab.viz.plots  # noqa: F401
-    import auglab.viz.rerun_log  # noqa: F401
-    import matplotlib.backends.backend_agg  # noqa: F401
-    import matplotlib.figure  # noqa: F401
-    if request_rerun:
+    if role == "recording":
+        import auglab.viz.rerun_log  # noqa: F401
         import rerun  # noqa: F401
-    _warm_up_matplotlib()
+    else:
+        import auglab.viz.plots  # noqa: F401
+        _warm_up_matplotlib()
 
 
 def _warm_up_matplotlib() -> None:
@@ -98,22 +116,25 @@ def _warm_up_matplotlib() -> None:
 
 
 class RenderProcess:
-    """``render_run`` in a helper process started now; ``render(request)`` hands it the job.
+    """``render`` in a helper process of ``role`` started now; ``render(request)`` hands it
+    the job (``submit`` and ``wait`` in two steps).
 
     The helper imports the plotting stack while the caller simulates.  ``render`` waits
     for it and raises RuntimeError with the helper's message if it failed; ``close``
     (also on ``with`` exit) ends a helper that was given nothing to do.
     """
 
-    def __init__(self, *, rerun: bool = True):
+    def __init__(self, role: str = "plots"):
+        if role not in ("plots", "recording"):
+            raise ValueError(f"role = {role!r}: allowed: 'plots', 'recording'")
         import auglab
         root = str(Path(auglab.__file__).resolve().parents[1])
         env = dict(os.environ)
         env["PYTHONPATH"] = os.pathsep.join([root] + [p for p in env.get("PYTHONPATH", "").split(
             os.pathsep) if p])
         env.setdefault("MPLBACKEND", "Agg")
-        args = [sys.executable, "-m", "auglab.viz.render"] + ([] if rerun else ["--no-rerun"])
-        self.rerun = rerun
+        args = [sys.executable, "-m", "auglab.viz.render", role]
+        self.role = role
         self.done = False
         self.proc = subprocess.Popen(args, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                                      stderr=subprocess.PIPE, text=True, env=env)
@@ -176,7 +197,7 @@ class RenderProcess:
 def main(argv=None) -> int:
     """The helper process: preload, read one JSON request from stdin, render, reply on stdout."""
     argv = sys.argv[1:] if argv is None else argv
-    _preload(request_rerun="--no-rerun" not in argv)
+    _preload(argv[0] if argv else "plots")
     line = sys.stdin.readline()
     if not line.strip():
         return 0                                    # closed without a job
