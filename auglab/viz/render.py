@@ -27,19 +27,19 @@ import sys
 from pathlib import Path
 
 
+def _wants_png(request: dict) -> bool:
+    return request.get("plot") not in (None, "none", [], ["none"])
+
+
 def wants_pictures(request: dict | None) -> bool:
     """Does ``request`` ask for a recording or a PNG?"""
-    if not request:
-        return False
-    plot = request.get("plot")
-    return bool(request.get("rerun")) or plot not in (None, "none", [], ["none"])
+    return bool(request) and (bool(request.get("rerun")) or _wants_png(request))
 
 
 def helper_role(request: dict) -> str:
     """The helper's role for ``request``: the PNGs when it has any (the longer part), else
     the recording."""
-    plot = request.get("plot")
-    return "plots" if plot not in (None, "none", [], ["none"]) else "recording"
+    return "plots" if _wants_png(request) else "recording"
 
 
 def split(request: dict, role: str) -> tuple[dict, dict]:
@@ -79,10 +79,9 @@ def render_run(request: dict) -> list[Path]:
         from auglab.viz.rerun_log import write_recording
         written.append(write_recording(out / "trajectory.rrd", ts, ev, meta,
                                        max_rows=request.get("max_rows")))
-    plot = request.get("plot")
-    if plot not in (None, "none", [], ["none"]):
+    if _wants_png(request):
         from auglab.viz.plots import write_run_plots
-        written.extend(write_run_plots(out / "plots", ts, ev, which=plot, meta=meta))
+        written.extend(write_run_plots(out / "plots", ts, ev, which=request["plot"], meta=meta))
     return written
 
 
@@ -102,16 +101,15 @@ def _warm_up_matplotlib() -> None:
     """Draw the default figure (``overview``) once on a few made-up samples: the first draw
     of a process finds the fonts and parses the mathtext labels (caches the real figure
     then hits)."""
+    import io
+
     import numpy as np
     import pandas as pd
 
-    from auglab.viz.plots import _overview_figure
+    from auglab.viz.plots import DPI, _overview_figure
     t = np.linspace(0.0, 10.0, 11)
     df = pd.DataFrame({"t": t, "x": t, "y": np.sin(t), "z": t, "theta": 0.1 * t, "phi": 0 * t,
                        "psi": 0.5 * t, "rp1": 0 * t, "rp2": 0 * t, "mb": 1 + 0 * t})
-    import io
-
-    from auglab.viz.plots import DPI
     _overview_figure(df, None, {"glider": "warm-up"}).savefig(io.BytesIO(), format="png", dpi=DPI)
 
 
@@ -136,8 +134,10 @@ class RenderProcess:
         args = [sys.executable, "-m", "auglab.viz.render", role]
         self.role = role
         self.done = False
+        import tempfile
+        self._stderr = tempfile.TemporaryFile(mode="w+")     # a pipe nobody reads could fill
         self.proc = subprocess.Popen(args, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                                     stderr=subprocess.PIPE, text=True, env=env)
+                                     stderr=self._stderr, text=True, env=env)
 
     def render(self, request: dict, timeout: float = 3600.0) -> list[Path]:
         """Hand ``request`` to the helper; return once it has written the files (its reply),
@@ -154,38 +154,45 @@ class RenderProcess:
         """The files written for the submitted request (RuntimeError if the helper failed)."""
         import threading
         p = self.proc
-        reply: dict | None = None
-        box: list[str] = []
-        reader = threading.Thread(target=lambda: box.append(p.stdout.readline()), daemon=True)
+        box: list[dict] = []
+
+        def read_reply() -> None:            # the first JSON object line (a library may print)
+            for line in p.stdout:
+                try:
+                    obj = json.loads(line)
+                except json.JSONDecodeError:
+                    continue
+                if isinstance(obj, dict):
+                    box.append(obj)
+                    return
+
+        reader = threading.Thread(target=read_reply, daemon=True)
         reader.start()
         reader.join(timeout)
-        if box and box[0].strip():
-            try:
-                reply = json.loads(box[0])
-            except json.JSONDecodeError:
-                reply = None
         self.done = True
-        if not isinstance(reply, dict) or "error" in reply:
-            msg = reply.get("error") if isinstance(reply, dict) else None
+        reply = box[0] if box else None
+        if reply is None or "error" in reply:
+            msg = reply.get("error") if reply is not None else None
             if msg is None:                       # no reply: it died or hung
                 if p.poll() is None:
                     p.kill()
-                err = p.communicate()[1]
+                p.wait()
+                self._stderr.seek(0)
                 msg = (f"the rendering process gave no reply (exit code {p.returncode}): "
-                       f"{(err or '').strip()[-2000:]}")
+                       f"{self._stderr.read().strip()[-2000:]}")
             raise RuntimeError(msg)
         return [Path(x) for x in reply.get("written", [])]
 
     def close(self) -> None:
-        """End a helper given nothing to do (EOF); a helper that replied exits by itself."""
+        """End a helper given nothing to do: its stdin is closed, it exits when it sees that
+        (not waited for); a helper that replied exits by itself."""
         if self.done:
             return
-        if self.proc.poll() is None:
-            try:
-                self.proc.communicate("", timeout=10)     # EOF: nothing to render
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
-                self.proc.communicate()
+        self.done = True
+        try:
+            self.proc.stdin.close()
+        except OSError:
+            pass
 
     def __enter__(self):
         return self
