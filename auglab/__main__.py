@@ -36,10 +36,11 @@ def early_renderer(argv: list[str]):
     composed config draws nothing."""
     if any(a in ("-m", "--multirun") or a.split("=")[0] in _NO_JOB_FLAGS for a in argv):
         return None
-    if "viz.rerun=false" in argv and "plot=none" in argv:
+    no_rrd, no_png = "viz.rerun=false" in argv, "plot=none" in argv
+    if no_rrd and no_png:
         return None
     from auglab.viz.render import RenderProcess
-    return RenderProcess("recording" if "plot=none" in argv else "plots")
+    return RenderProcess("plots" if no_rrd else "recording" if no_png else "all")
 
 
 #: one BLAS/OpenMP thread per process unless the user says otherwise: auglab's matrices are

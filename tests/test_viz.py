@@ -674,6 +674,7 @@ def test_the_picture_helper_starts_only_for_a_single_run_that_draws():
 
 
 def test_the_helper_and_the_run_share_the_pictures():
+    from auglab.__main__ import early_renderer
     from auglab.viz.render import split
     req = {"out": "d", "rerun": True, "plot": ["overview"], "max_rows": None, "meta": {}}
     theirs, ours = split(req, "plots")
@@ -682,3 +683,10 @@ def test_the_helper_and_the_run_share_the_pictures():
     theirs, ours = split(req, "recording")
     assert (theirs["rerun"], theirs["plot"], ours["rerun"], ours["plot"]) == (
         True, "none", False, ["overview"])
+    theirs, ours = split(req, "all")
+    assert theirs == req and (ours["rerun"], ours["plot"]) == (False, "none")
+    r = early_renderer(["mission=spiral"])
+    try:
+        assert r.role == "all"
+    finally:
+        r.close()

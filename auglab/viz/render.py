@@ -11,9 +11,9 @@ plain JSON-able dict::
 ``render`` also takes ``{"sweep": directory}`` (a sweep's comparison PNGs).
 ``RenderProcess`` runs ``render`` in a helper process (``python -m auglab.viz.render``)
 with one *role*: ``"plots"`` (it imports matplotlib and draws the overview once on made-up
-samples, so the fonts and mathtext caches are warm) or ``"recording"`` (it imports rerun).
-A single run starts one with the process: its imports overlap the whole run; at the end
-the helper draws its part while the run's process draws the other (:func:`split`).
+samples, so the fonts and mathtext caches are warm), ``"recording"`` (it imports rerun) or
+``"all"``.  A single run starts one with the process: its imports overlap the whole run; at
+the end the helper draws its part and the run's process whatever is left (:func:`split`).
 Sweep jobs render in-process: there every core already runs a job, and the worker's
 imports serve all its jobs; a sweep starts one helper for its comparison PNGs, drawn while
 the launching process writes ``sweep.rrd``.
@@ -36,21 +36,26 @@ def wants_pictures(request: dict | None) -> bool:
     return bool(request) and (bool(request.get("rerun")) or _wants_png(request))
 
 
+ROLES = ("all", "plots", "recording")
+
+
 def helper_role(request: dict) -> str:
-    """The helper's role for ``request``: the PNGs when it has any (the longer part), else
-    the recording."""
-    return "plots" if _wants_png(request) else "recording"
+    """The helper's role for ``request``: what it asks for (``all``: PNGs and recording)."""
+    png, rrd = _wants_png(request), bool(request.get("rerun"))
+    return "all" if png and rrd else "plots" if png else "recording"
 
 
 def split(request: dict, role: str) -> tuple[dict, dict]:
     """(the helper's part, the caller's part) of ``request`` for a helper of ``role``."""
     plots = {**request, "rerun": False}
     recording = {**request, "plot": "none"}
+    if role == "all":
+        return request, {**request, "rerun": False, "plot": "none"}
     if role == "plots":
         return plots, recording
     if role == "recording":
         return recording, plots
-    raise ValueError(f"role = {role!r}: allowed: 'plots', 'recording'")
+    raise ValueError(f"role = {role!r}: allowed: {ROLES}")
 
 
 def render(request: dict) -> list[Path]:
@@ -89,10 +94,10 @@ def _preload(role: str) -> None:
     """Import what ``render`` will need in ``role`` (and warm matplotlib up for plots)."""
     import pandas  # noqa: F401
     import pyarrow.parquet  # noqa: F401
-    if role == "recording":
+    if role in ("all", "recording"):
         import auglab.viz.rerun_log  # noqa: F401
         import rerun  # noqa: F401
-    else:
+    if role in ("all", "plots"):
         import auglab.viz.plots  # noqa: F401
         _warm_up_matplotlib()
 
@@ -122,9 +127,9 @@ class RenderProcess:
     (also on ``with`` exit) ends a helper that was given nothing to do.
     """
 
-    def __init__(self, role: str = "plots"):
-        if role not in ("plots", "recording"):
-            raise ValueError(f"role = {role!r}: allowed: 'plots', 'recording'")
+    def __init__(self, role: str = "all"):
+        if role not in ROLES:
+            raise ValueError(f"role = {role!r}: allowed: {ROLES}")
         import auglab
         root = str(Path(auglab.__file__).resolve().parents[1])
         env = dict(os.environ)
@@ -204,7 +209,7 @@ class RenderProcess:
 def main(argv=None) -> int:
     """The helper process: preload, read one JSON request from stdin, render, reply on stdout."""
     argv = sys.argv[1:] if argv is None else argv
-    _preload(argv[0] if argv else "plots")
+    _preload(argv[0] if argv else "all")
     line = sys.stdin.readline()
     if not line.strip():
         return 0                                    # closed without a job
