@@ -114,12 +114,12 @@ def bench_sawtooth(days):
     return r["wall"], r["peak_mb"], r["legs"]
 
 
-def bench_sweep(n_jobs_total=100, extra=()):
+def bench_sweep(n_jobs_total=100, extra=(), order=(1, 2)):
     env = dict(os.environ, PYTHONPATH=str(ROOT))
     rudders = ",".join(f"{10 + 15 * i / (n_jobs_total - 1):.4f}" for i in range(n_jobs_total))
     out = {}
     with tempfile.TemporaryDirectory() as d:
-        for n in (1, 2):
+        for n in order:
             cmd = [sys.executable, "-m", "auglab", "-m", "mission=spiral", f"rudder={rudders}",
                    *extra, f"hydra.launcher.n_jobs={n}", f"hydra.sweep.dir={d}/n{n}"]
             t = time.perf_counter()
@@ -132,6 +132,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="fewer repeats, no 100-job sweep")
     ap.add_argument("--days", type=float, default=30.0)
+    ap.add_argument("--sweep-pairs", type=int, default=3, help="1-vs-2-worker sweep pairs")
     args = ap.parse_args()
     rep = 3 if args.quick else 7
     rows = []
@@ -161,11 +162,17 @@ def main():
     except ImportError as e:
         rows.append(("30-day sawtooth", f"unavailable ({e})", ""))
     if not args.quick:
+        # pairs in alternating order (the machine's speed drifts over minutes): the median
+        # of the pairs' efficiencies, and their range
         for label, extra in (("default outputs", ()), ("plot=none viz.rerun=false", ("plot=none", "viz.rerun=false"))):
-            sw = bench_sweep(100, extra)
-            eff = sw[1] / (2 * sw[2])
-            rows.append((f"100-job spiral sweep, 1 vs 2 workers, {label}", f"{sw[1]:.1f} s vs {sw[2]:.1f} s "
-                         f"(efficiency {100 * eff:.0f} %)", ">= 80 %"))
+            pairs = [bench_sweep(100, extra, order=(1, 2) if k % 2 == 0 else (2, 1))
+                     for k in range(args.sweep_pairs)]
+            effs = sorted(p[1] / (2 * p[2]) for p in pairs)
+            t1 = statistics.median(p[1] for p in pairs)
+            t2 = statistics.median(p[2] for p in pairs)
+            rows.append((f"100-job spiral sweep, 1 vs 2 workers, {label}",
+                         f"{t1:.1f} s vs {t2:.1f} s (efficiency {100 * statistics.median(effs):.0f} %, "
+                         f"{100 * effs[0]:.0f}-{100 * effs[-1]:.0f} % over {len(pairs)} pairs)", ">= 80 %"))
     print(f"\nauglab benchmarks on {os.cpu_count()} cores, Python {sys.version.split()[0]}\n")
     w = max(len(r[0]) for r in rows)
     print(f"{'figure':<{w}}  {'measured':<40} target")
