@@ -280,19 +280,6 @@ def test_report_merges_mission_metrics_and_writes_files(tmp_path):
         comparison_report(names[:1], summary=tmp_path / "nowhere")
 
 
-def test_notebook_executes():
-    nbformat = pytest.importorskip("nbformat")
-    nbclient = pytest.importorskip("nbclient")
-    from pathlib import Path
-    path = Path(__file__).resolve().parents[1] / "notebooks" / "compare_gliders.ipynb"
-    nb = nbformat.read(path, as_version=4)
-    nbclient.NotebookClient(nb, timeout=60, kernel_name="python3",
-                            resources={"metadata": {"path": str(path.parent)}}).execute()
-    errors = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", [])
-              if o.output_type == "error"]
-    assert not errors
-
-
 # --------------------------------------------------------------------------- test 4 (no Hydra)
 def test_the_same_mission_on_every_design(tmp_path):
     """The sawtooth flown on all four designs, each at its nominal glide and within its

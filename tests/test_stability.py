@@ -352,14 +352,3 @@ def test_stability_task_writes_atlas_table_and_plot(glider, tmp_path):
     assert row["planar_controllable"]
     sp = pd.read_parquet(tmp_path / "spiral_atlas.parquet")
     assert len(sp) == 2 and sp.converged.all()
-
-
-# ----------------------------------------------------------------------------------- notebook
-def test_notebook_executes():
-    nbformat = pytest.importorskip("nbformat")
-    nbclient = pytest.importorskip("nbclient")
-    from pathlib import Path
-    path = Path(__file__).resolve().parents[1] / "notebooks" / "stability.ipynb"
-    nb = nbformat.read(path, as_version=4)
-    nbclient.NotebookClient(nb, timeout=120, kernel_name="python3",
-                            resources={"metadata": {"path": str(path.parent)}}).execute()

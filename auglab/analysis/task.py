@@ -15,7 +15,7 @@ from __future__ import annotations
 import copy
 from pathlib import Path
 
-from auglab.errors import ConfigError
+from auglab.errors import ConfigError, check_known_keys
 
 
 def default_config() -> dict:
@@ -39,16 +39,14 @@ def controller_config(name: str) -> dict:
 
 def _merge(base: dict, over) -> dict:
     out = copy.deepcopy(base)
+    check_known_keys(over, out, "stability")
     for k in over:
         v = over[k]
-        if k not in out:
-            raise ConfigError(f"stability.{k}", v, f"unknown key; known: {sorted(out)}")
         if isinstance(out[k], dict):
             if not hasattr(v, "keys"):
                 raise ConfigError(f"stability.{k}", v, "must be a mapping")
+            check_known_keys(v, out[k], f"stability.{k}")
             for kk in v:
-                if kk not in out[k]:
-                    raise ConfigError(f"stability.{k}.{kk}", v[kk], f"unknown key; known: {sorted(out[k])}")
                 out[k][kk] = v[kk]
         else:
             out[k] = v

@@ -5,7 +5,7 @@ import math
 
 from auglab.controllers.base import Composite
 from auglab.controllers.pid import OpenLoop, PidHeading, PidPitch
-from auglab.errors import ConfigError
+from auglab.errors import ConfigError, check_known_keys
 
 
 def _number(cfg, key, default, where, *, lo=-math.inf, hi=math.inf, allow_inf=False):
@@ -17,12 +17,6 @@ def _number(cfg, key, default, where, *, lo=-math.inf, hi=math.inf, allow_inf=Fa
     if (math.isnan(v) or (math.isinf(v) and not allow_inf) or not lo <= v <= hi):
         raise ConfigError(f"{where}.{key}", v, f"must be a number in [{lo}, {hi}]")
     return v
-
-
-def _no_extra(cfg, allowed, where):
-    for k in cfg:
-        if k not in allowed:
-            raise ConfigError(f"{where}.{k}", cfg[k], f"unknown field; known: {sorted(allowed)}")
 
 
 def _limits(cfg, where):
@@ -39,7 +33,7 @@ def _limits(cfg, where):
 
 
 def open_loop(cfg):
-    _no_extra(cfg, {"period"}, "controller")
+    check_known_keys(cfg, {"period"}, "controller")
     return OpenLoop(period=_number(cfg, "period", math.inf, "controller", lo=0, allow_inf=True))
 
 
@@ -69,24 +63,24 @@ _HEADING_KEYS = {"kp", "ki", "kd", "period", "heading_deg", "output_limit_deg"}
 
 
 def pid_pitch(cfg):
-    _no_extra(cfg, _PITCH_KEYS, "controller")
+    check_known_keys(cfg, _PITCH_KEYS, "controller")
     return _pitch(cfg, "controller")
 
 
 def pid_heading(cfg):
-    _no_extra(cfg, _HEADING_KEYS, "controller")
+    check_known_keys(cfg, _HEADING_KEYS, "controller")
     return _heading(cfg, "controller")
 
 
 def pid_pitch_heading(cfg):
     """``{pitch: {...}, heading: {...}}``: both loops, each with its own gains and period."""
-    _no_extra(cfg, {"pitch", "heading"}, "controller")
+    check_known_keys(cfg, {"pitch", "heading"}, "controller")
     parts = []
     for key, build, keys in (("pitch", _pitch, _PITCH_KEYS), ("heading", _heading, _HEADING_KEYS)):
         sub = cfg.get(key) or {}
         if not hasattr(sub, "get"):
             raise ConfigError(f"controller.{key}", sub, "must be a mapping of gains")
         sub = {k: sub[k] for k in sub}
-        _no_extra(sub, keys, f"controller.{key}")
+        check_known_keys(sub, keys, f"controller.{key}")
         parts.append(build(sub, f"controller.{key}"))
     return Composite(tuple(parts))

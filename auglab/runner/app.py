@@ -80,8 +80,8 @@ def _print_summary(row: dict) -> None:
 
 def _sweep_pictures(config) -> tuple[bool, bool]:
     """(sweep.rrd wanted, sweep PNGs wanted) from the sweep's config."""
-    return (bool(config.get("viz", {}).get("rerun", True)),
-            config.get("plot", "all") not in ("none", None, []))
+    from auglab.viz.render import wants_png
+    return bool(config.get("viz", {}).get("rerun", True)), wants_png(config.get("plot", "all"))
 
 
 class SweepSummary(Callback):

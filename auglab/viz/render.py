@@ -27,13 +27,14 @@ import sys
 from pathlib import Path
 
 
-def _wants_png(request: dict) -> bool:
-    return request.get("plot") not in (None, "none", [], ["none"])
+def wants_png(plot) -> bool:
+    """Does the ``plot`` setting ask for any PNG?"""
+    return plot not in (None, "none", [], ["none"])
 
 
 def wants_pictures(request: dict | None) -> bool:
     """Does ``request`` ask for a recording or a PNG?"""
-    return bool(request) and (bool(request.get("rerun")) or _wants_png(request))
+    return bool(request) and (bool(request.get("rerun")) or wants_png(request.get("plot")))
 
 
 ROLES = ("all", "plots", "recording")
@@ -41,7 +42,7 @@ ROLES = ("all", "plots", "recording")
 
 def helper_role(request: dict) -> str:
     """The helper's role for ``request``: what it asks for (``all``: PNGs and recording)."""
-    png, rrd = _wants_png(request), bool(request.get("rerun"))
+    png, rrd = wants_png(request.get("plot")), bool(request.get("rerun"))
     return "all" if png and rrd else "plots" if png else "recording"
 
 
@@ -84,7 +85,7 @@ def render_run(request: dict) -> list[Path]:
         from auglab.viz.rerun_log import write_recording
         written.append(write_recording(out / "trajectory.rrd", ts, ev, meta,
                                        max_rows=request.get("max_rows")))
-    if _wants_png(request):
+    if wants_png(request.get("plot")):
         from auglab.viz.plots import write_run_plots
         written.extend(write_run_plots(out / "plots", ts, ev, which=request["plot"], meta=meta))
     return written
