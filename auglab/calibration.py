@@ -6,7 +6,8 @@ the observed vertical velocity *and* pitch on the rows ``mask``:
 
     minimise  sum_i [(w_i - w_obs,i) / sigma_w]^2 + [(theta_i - theta_obs,i) / sigma_theta]^2
 
-with ``scipy.optimize.least_squares`` (trust-region reflective, bounds from physics), the
+with ``scipy.optimize.least_squares`` (trust-region reflective, bounds from physics: the pitch
+inertia J2 at least the hull's added inertia, ``hull_added_pitch_inertia``), the
 Jacobian by forward differences of whole replays.  The coefficients' standard errors come
 from the Jacobian at the optimum, cov = s^2 (J^T J)^-1 with s^2 = 2 cost / (m - n): they
 assume independent residuals, and the residuals of flight data are correlated over tens
@@ -54,6 +55,12 @@ class FitParameter:
     steady: bool = True             # does the steady-state model depend on it?
     display: tuple[str, float] = ("", 1.0)   # (unit, factor) for reports
     offset: bool = False            # reported (and bounded) as a change from the start value
+    floor: Callable | None = None   # a physical lower bound that depends on the glider (or None)
+
+    def bounds_for(self, glider) -> tuple[float, float]:
+        """The physical bounds of the value on ``glider`` (``bounds``, raised to ``floor``)."""
+        lo, hi = self.bounds
+        return (max(lo, float(self.floor(glider))), hi) if self.floor is not None else (lo, hi)
 
 
 def _hydro(key):
@@ -97,6 +104,19 @@ def _battpos_offset():
     return get, set_
 
 
+def hull_added_pitch_inertia(glider) -> float:
+    """The added pitch inertia of the glider's hull [kg m^2]: by strip theory each section of
+    the cylinder (radius r) carries the added mass of its 2-D circle, rho pi r^2 per metre
+    (Newman 1977, Marine Hydrodynamics, sec. 4.13, 7.7), J_f2 = rho pi r^2 L^3 / 12 over the
+    hull's length L, times Lamb's end correction k' of the prolate spheroid of the same
+    fineness (Lamb 1932, sec. 373; ``auglab.design.geometry.lamb_k_factors``).  J2 = J_h2 + J_f2
+    with the hull's own J_h2 > 0 is at least this: the floor of the fitted J2."""
+    from auglab.design.geometry import lamb_k_factors
+    r, L = glider.radius, glider.length
+    k = lamb_k_factors(0.5 * L, r)
+    return float(k.k_prime * _rho_ref(glider) * math.pi * r * r * L ** 3 / 12.0)
+
+
 def _rho_ref(g):
     from auglab.environment.water_column import glider_hull
     return glider_hull(g).rho_ref
@@ -122,7 +142,8 @@ FIT_PARAMETERS: dict[str, FitParameter] = {p.name: p for p in (
     FitParameter("rp2", "m", "positions.r_p[1]", 0.001, (-0.05, 0.05), *_vec("r_p", 1), steady=False),
     FitParameter("rp1_offset", "m", "sensors.battpos_offset", 0.002, (-0.2, 0.2),
                  *_battpos_offset(), steady=False),
-    FitParameter("J2", "kg m^2", "mass.J[1]", 2.0, (0.1, 200.0), *_vec("J", 1), steady=False),
+    FitParameter("J2", "kg m^2", "mass.J[1]", 2.0, (0.1, 200.0), *_vec("J", 1), steady=False,
+                 floor=hull_added_pitch_inertia),
     FitParameter("compressibility", "1/dbar", "hull.compressibility_per_dbar", 1e-6, (0.0, 1e-4),
                  *_hull("compressibility_per_dbar")),
     FitParameter("thermal_expansion", "1/degC", "hull.thermal_expansion_per_degC", 1e-5,
@@ -144,8 +165,11 @@ DELAY_PARAMETERS: dict[str, FitParameter] = {p.name: p for p in (
 )}
 ALL_PARAMETERS = {**FIT_PARAMETERS, **DELAY_PARAMETERS}
 
+#: the 6-DOF fit's default coefficients: buoyancy, drag, lift, the pitch stiffness (rp3, rb1,
+#: the battery's zero), the pitch inertia and damping (J2, K_q2: they shape the transients at
+#: the inflections) and the actuator delays
 DEFAULT_FIT = ("volume_offset", "K_D0", "K_D", "K_L", "rp3", "rb1", "compressibility", "rp1_offset",
-               "battpos_delay", "pumped_delay")
+               "J2", "K_q2", "battpos_delay", "pumped_delay")
 STEADY_DEFAULT_FIT = ("volume_offset", "K_D0", "K_D", "compressibility")
 MODELS = ("6dof", "steady")
 
@@ -225,7 +249,8 @@ def row_mask(data, mask=None) -> tuple[np.ndarray, str]:
                 if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
                     raise ConfigError(f"mask.{key}", v, "must be a number")
                 sel &= op(data[col].to_numpy(), float(v))
-                parts.append(f"{key} {v:g}")
+                parts.append({"min_depth": f"depth >= {v:g} m", "max_depth": f"depth <= {v:g} m",
+                              "t_min": f"t >= {v:g} s", "t_max": f"t <= {v:g} s"}[key])
         t = data["t"].to_numpy()
         surf = data["phase"].to_numpy() == "surface"
         for key, word in (("after_surface", "after"), ("before_surface", "before")):
@@ -433,11 +458,15 @@ def calibrate(glider, data, fit=None, mask=None, *, model: str = "6dof", weights
     start = read(glider, fit)
     x0 = np.zeros(len(fit))
     scales = np.array([p.scale for p in params])
-    lo = np.array([(p.bounds[0] - (0.0 if p.offset else start[p.name])) / p.scale for p in params])
-    hi = np.array([(p.bounds[1] - (0.0 if p.offset else start[p.name])) / p.scale for p in params])
+    bounds = [p.bounds_for(glider) for p in params]
+    lo = np.array([(b[0] - (0.0 if p.offset else start[p.name])) / p.scale for p, b in zip(params, bounds)])
+    hi = np.array([(b[1] - (0.0 if p.offset else start[p.name])) / p.scale for p, b in zip(params, bounds)])
     if np.any(lo > 0) or np.any(hi < 0):
-        bad = [p.name for p, a, b in zip(params, lo, hi) if a > 0 or b < 0]
-        raise ConfigError("fit", bad, "the starting glider's values lie outside the physical bounds")
+        bad = [f"{p.name} = {start[p.name]:.6g} outside [{bd[0]:.6g}, {bd[1]:.6g}] {p.unit}"
+               for p, bd, a, b in zip(params, bounds, lo, hi) if a > 0 or b < 0]
+        raise ConfigError("fit", "; ".join(bad), "the starting glider's values must lie within the "
+                          "physical bounds (J2's floor: the hull's added pitch inertia, "
+                          "hull_added_pitch_inertia)")
 
     def values(x):
         return {p.name: start[p.name] + xi * p.scale for p, xi in zip(params, x)}

@@ -8,10 +8,16 @@ pitch (gliderflight's method) on the same rows, then predicts the remaining yo's
   forced by the logged battery, pump and fin only (pitch is *predicted*);
 * steady: the measured pitch as input (pitch is *given*), w predicted.
 
-``--no-delays`` leaves out the replay's actuator delays (fitted by default), ``--inertia`` the pitch inertia J2,
-``--extended`` K_M and K_q2.  Prints the RMS misfit of w [cm/s] and pitch [deg] on the held-out yo's, overall, within
-60 s of the inflections and on the legs between them, and the checks of the real-data
-note (pitch per pumped volume, inflection timing).  Nothing is asserted here.
+The fit uses the rows deeper than ``--min-depth`` (3 m: shallower, the 1.5 m hull pitched
+25 deg is within a hull length and a wave height of the surface, where surface and wave forces
+act that the model does not carry); the held-out yo's are replayed continuously through their
+turns and scored on all their rows and on the rows deeper than ``--min-depth``.
+
+``--no-delays`` leaves out the replay's actuator delays (fitted by default), ``--no-inertia``
+the pitch inertia J2 and damping K_q2 (fitted by default), ``--extended`` adds K_M.  Prints the
+RMS misfit of w [cm/s] and pitch [deg] on the held-out yo's, overall, within 60 s of the
+inflections and on the legs between them, and the checks of the real-data note (pitch per
+pumped volume, inflection timing).  Nothing is asserted here.
 """
 from __future__ import annotations
 
@@ -71,11 +77,14 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--glider", default="amadeus", choices=["amadeus", "sebastian"])
     ap.add_argument("--fit-yos", type=int, default=3, help="calibrate on yo 1..N (default 3)")
-    ap.add_argument("--extended", action="store_true", help="also fit K_M and K_q2 (pitch moment, damping)")
+    ap.add_argument("--extended", action="store_true", help="also fit K_M (the pitch moment's slope)")
     ap.add_argument("--no-delays", action="store_true",
                     help="do not fit the replay's actuator delays (battpos_delay, pumped_delay [s]; "
                          "fitted by default)")
-    ap.add_argument("--inertia", action="store_true", help="also fit J2 (pitch inertia with added inertia)")
+    ap.add_argument("--no-inertia", action="store_true",
+                    help="do not fit J2 and K_q2 (pitch inertia with added inertia, pitch damping; fitted by default)")
+    ap.add_argument("--min-depth", type=float, default=3.0,
+                    help="fit only the rows deeper than this [m] (default 3; 0: every depth)")
     ap.add_argument("--after-surface", type=float, default=120.0,
                     help="seconds after a surface stay left out (air bladder), default 120")
     ap.add_argument("--before-surface", type=float, default=30.0,
@@ -93,10 +102,10 @@ def main(argv=None):
     from auglab.calibration import row_mask
     near_surface = {"after_surface": args.after_surface, "before_surface": args.before_surface}
     held = data["yo"].isin(yos[args.fit_yos:]).to_numpy() & row_mask(data, near_surface)[0]
-    fit = [p for p in DEFAULT_FIT if not (args.no_delays and p.endswith("_delay"))] + \
-        (["K_M", "K_q2"] if args.extended else []) + (["J2"] if args.inertia else [])
+    fit = [p for p in DEFAULT_FIT if not (args.no_delays and p.endswith("_delay"))
+           and not (args.no_inertia and p in ("J2", "K_q2"))] + (["K_M"] if args.extended else [])
     t0 = time.perf_counter()
-    mask = {"yos": fit_yos, **near_surface}
+    mask = {"yos": fit_yos, **near_surface, **({"min_depth": args.min_depth} if args.min_depth > 0 else {})}
     six = calibrate(g0, data, fit=fit, mask=mask)
     t6 = time.perf_counter() - t0
     t0 = time.perf_counter()
@@ -106,6 +115,7 @@ def main(argv=None):
     unc = auglab.replay(g0, data, rows=held)
     stp = model_flight(st.glider, data, held, "steady")
     near = windows(data)
+    deep = (data["depth"] >= args.min_depth).to_numpy()
 
     print(f"# {args.glider}: calibrated on yo {fit_yos[0]}-{fit_yos[-1]} ({six.mask}; {int(six.residuals['used'].sum())} rows), "
           f"predicting yo {yos[args.fit_yos]}-{yos[-1]} ({int(held.sum())} rows)")
@@ -120,16 +130,18 @@ def main(argv=None):
         unit = "cc" if r.parameter == "volume_offset" else r.unit
         sv = f"{s.value * f:.4g} | {s['std'] * f:.2g}" if s is not None else "- | -"
         print(f"| {r.parameter} [{unit}] | {r.start * f:.4g} | {r.value * f:.4g} | {r['std'] * f:.2g} | {sv} |")
-    print("\n| held-out misfit | w RMS [cm/s] all | inflections | legs | pitch RMS [deg] all | inflections | legs |")
-    print("|---|---|---|---|---|---|---|")
-    for name, fl, has_pitch in (("uncalibrated 6-DOF replay", unc, True), ("6-DOF replay (fitted)", pred, True),
-                                ("steady-state, measured pitch (fitted)", stp, False)):
-        ew = (fl["w"] - fl["w_obs"]).to_numpy() * 100
-        ep = (fl["pitch_deg"] - fl["pitch_deg_obs"]).to_numpy()
-        cells = [rms(ew[held]), rms(ew[held & near]), rms(ew[held & ~near])]
-        pc = [rms(ep[held]), rms(ep[held & near]), rms(ep[held & ~near])] if has_pitch else [None] * 3
-        fmt = " | ".join(f"{c:.2f}" if c is not None else "(given)" for c in cells + pc)
-        print(f"| {name} | {fmt} |")
+    for title, scored in (("held-out misfit, every row", held),
+                          (f"held-out misfit, rows deeper than {args.min_depth:g} m", held & deep)):
+        print(f"\n| {title} | w RMS [cm/s] all | inflections | legs | pitch RMS [deg] all | inflections | legs |")
+        print("|---|---|---|---|---|---|---|")
+        for name, fl, has_pitch in (("uncalibrated 6-DOF replay", unc, True), ("6-DOF replay (fitted)", pred, True),
+                                    ("steady-state, measured pitch (fitted)", stp, False)):
+            ew = (fl["w"] - fl["w_obs"]).to_numpy() * 100
+            ep = (fl["pitch_deg"] - fl["pitch_deg_obs"]).to_numpy()
+            cells = [rms(ew[scored]), rms(ew[scored & near]), rms(ew[scored & ~near])]
+            pc = [rms(ep[scored]), rms(ep[scored & near]), rms(ep[scored & ~near])] if has_pitch else [None] * 3
+            fmt = " | ".join(f"{c:.2f}" if c is not None else "(given)" for c in cells + pc)
+            print(f"| {name} | {fmt} |")
     deep = held & (data["depth"] > 3).to_numpy()
     c_obs = pitch_per_pump(data, data["pitch"].to_numpy(), deep)
     c_mod = pitch_per_pump(data, np.radians(pred["pitch_deg"].to_numpy()), deep)

@@ -132,6 +132,20 @@ def test_calibration_recovers_known_coefficients_from_noisy_synthetic_dives(g2, 
     assert res.stats.set_index("yo").loc["all", "w_rms_cm_s"] == pytest.approx(0.5, rel=0.2)
 
 
+def test_calibration_recovers_the_pitch_inertia_and_damping_from_the_inflections(g2):
+    """The pitch inertia (with added inertia) J2 and the pitch damping K_q2 shape only the
+    transients at the inflections; synthetic dives by a glider with J2 = 25 kg m^2 and
+    K_q2 = -30 kg s/rad (0.5 cm/s, 0.5 deg of noise), fitted from the file's 12 and -60:
+    both recovered within 3 standard errors and 5 %."""
+    true = apply(g2, {"J2": 25.0, "K_q2": -30.0})
+    noisy = synthetic_dives(true, n_yos=2, bottom=25.0, noise_w=0.005, noise_pitch_deg=0.5, seed=3)
+    res = calibrate(g2, noisy, fit=["J2", "K_q2"])
+    tab = res.table.set_index("parameter")
+    for name, val in (("J2", 25.0), ("K_q2", -30.0)):
+        got, err = tab.loc[name, "value"], tab.loc[name, "std"]
+        assert abs(got - val) < 3 * err and got == pytest.approx(val, rel=0.05), (name, got, err)
+
+
 def test_steady_calibration_recovers_volume_and_drag_on_steady_legs(g2, true_glider, synthetic):
     """Away from the inflections, in well-mixed water, the 6-DOF dives are steady glides
     where the steady-state model is exact: fitted there it recovers the volume offset and
@@ -166,7 +180,7 @@ def test_calibration_input_errors_are_named(g2, synthetic):
 # --------------------------------------------------------------------------- the real dives
 @pytest.fixture(scope="module")
 def real_fit(g2, amadeus):
-    return calibrate(g2, amadeus, mask={"yos": [1, 2], "after_surface": 120.0})
+    return calibrate(g2, amadeus, mask={"yos": [1, 2], "after_surface": 120.0, "min_depth": 3.0})
 
 
 def test_the_mask_leaves_out_the_surface_departure(amadeus):
@@ -208,6 +222,51 @@ def test_calibration_on_real_dives_predicts_the_next_one_better(g2, amadeus, rea
     assert "2014-07-24T17:0" in prov and "mask: yo 1,2" in prov
     assert set(real_fit.table.columns) >= {"parameter", "value", "std", "unit"}
     assert (real_fit.table["std"] > 0).all()
+
+
+def test_the_pitch_inertia_floor_is_the_hulls_added_inertia(g2):
+    """J2's lower bound in a fit: strip theory (each section of the hull carries the added mass
+    of its 2-D circle, rho pi r^2 per metre; Newman 1977, Marine Hydrodynamics, sec. 4.13)
+    over the 1.5 m, 22 cm hull, rho pi r^2 L^3 / 12 = 10.9 kg m^2, times the end correction
+    k' of the spheroid of the same fineness a/b = 6.82 (Lamb 1932, sec. 373, table: k' =
+    0.764 at a/b = 6.01, 0.805 at 6.97)."""
+    from auglab.calibration import ALL_PARAMETERS, hull_added_pitch_inertia
+    strip = 1024.0 * math.pi * 0.11 ** 2 * 1.5 ** 3 / 12.0
+    k_prime = np.interp(0.75 / 0.11, [6.01, 6.97], [0.764, 0.805])
+    assert hull_added_pitch_inertia(g2) == pytest.approx(k_prime * strip, rel=0.01)
+    assert ALL_PARAMETERS["J2"].bounds_for(g2)[0] == hull_added_pitch_inertia(g2)
+    with pytest.raises(ConfigError) as e:               # a start below the floor is named
+        calibrate(apply(g2, {"J2": 2.0}), auglab.flightdata.synthetic.synthetic_dives(g2, n_yos=1),
+                  fit=["J2"])
+    assert e.value.field == "fit" and "J2 = 2 outside [8.75" in str(e.value)
+
+
+def test_calibrated_pitch_inertia_and_damping_are_physical_and_predict_the_turns(g2, amadeus, real_fit):
+    """Fitted on amadeus' yo 1-2: J2 lies inside its bounds, within a factor 2 of the
+    geometric estimate (the hull mass as a uniform cylinder, m_h (3 r^2 + L^2) / 12, plus the
+    added inertia of the floor; +/-30 % for an unknown mass distribution) and K_q2 opposes
+    the pitch rate; and fitting them predicts the pitch of the held-out yo 3 around its
+    inflections (60 s, deeper than 3 m) better than the same fit without them."""
+    from auglab.calibration import DEFAULT_FIT, hull_added_pitch_inertia
+    tab = real_fit.table.set_index("parameter")
+    floor = hull_added_pitch_inertia(g2)
+    geometric = g2.m_h * (3 * g2.radius ** 2 + g2.length ** 2) / 12.0 + floor
+    assert 1.2 * floor < tab.loc["J2", "value"] < 2.0 * geometric
+    assert tab.loc["J2", "value"] > 0.5 * geometric
+    assert tab.loc["K_q2", "value"] < 0.0
+    without = calibrate(g2, amadeus, fit=[p for p in DEFAULT_FIT if p not in ("J2", "K_q2")],
+                        mask={"yos": [1, 2], "after_surface": 120.0, "min_depth": 3.0})
+    held = amadeus["yo"].eq(3).to_numpy()
+    t, ph = amadeus["t"].to_numpy(), amadeus["phase"].to_numpy()
+    turns = np.flatnonzero(held[1:] & (ph[1:] != ph[:-1]) & (ph[:-1] != "surface"))
+    near = held & (amadeus["depth"] > 3).to_numpy() & \
+        (np.abs(t[:, None] - t[turns][None, :]) <= 60.0).any(axis=1)
+    assert near.sum() > 20
+
+    def misfit(glider):
+        r = replay(glider, amadeus, rows=held)
+        return float(np.sqrt(np.mean((r["pitch_deg"] - r["pitch_deg_obs"]).to_numpy()[near] ** 2)))
+    assert misfit(real_fit.glider) < misfit(without.glider)
 
 
 def test_calibrated_model_reproduces_the_pitch_facts_of_the_sample(amadeus, real_fit):
@@ -253,12 +312,12 @@ def test_calibration_task_writes_the_glider_table_stats_figures_and_recording(am
     assert {"2", "all"} <= set(stats.loc[stats.rows == "held_out", "yo"])
     assert s["w_rms_cm_s_6dof_held_out"] < s["w_rms_cm_s_uncalibrated_held_out"]
     assert math.isfinite(s["w_rms_cm_s_steady_held_out"])
-    assert s["mask"] == "yo 1, 120 s after the surface left out, 30 s before the surface left out"
+    assert s["mask"] == "yo 1, depth >= 3 m, 120 s after the surface left out, 30 s before the surface left out"
     g = auglab.load_glider(str(out / "glider_calibrated.yaml"))
     assert g.provenance["mass.m"].startswith("calibrated from amadeus-2014-204-05-000.dbd")
     ents = {c.entity_path for c in RrdReader(str(out / "calibration.rrd")).stream()}
     assert {"/flight/prediction/w", "/flight/prediction/pitch_deg", "/flight/calibration/depth"} <= ents
-    r = run_replay_task({"data": ["sample:amadeus"], "mask": {"yos": [2]}},
+    r = run_replay_task({"data": ["sample:amadeus"], "mask": {"yos": [2], "min_depth": None}},
                         tmp_path / "replay", glider=str(out / "glider_calibrated.yaml"))
     render_flights(tmp_path / "replay", rerun=False)
     assert (tmp_path / "replay" / "replay.parquet").is_file() and (tmp_path / "replay" / "plots" / "replay.png").is_file()

@@ -11,9 +11,10 @@ read:                        # auglab.read_flight_data options
   surface_depth: 1.0         # rows shallower than this [m] ...
   surface_duration: 60.0     # ... for at least this long [s] are surface rows (yo 0)
   min_excursion: 3.0         # smallest depth reversal that counts as a turn [m]
-fit: [volume_offset, K_D0, K_D, K_L, rp3, rb1, compressibility, rp1_offset, battpos_delay, pumped_delay]
-                             # 6-DOF coefficients (auglab.calibration.FIT_PARAMETERS: also K_M, K_q2, rp2,
-                             # J2, thermal_expansion); volume_offset [m^3], K_* [kg/m...], rp3/rb1/rp1_offset [m],
+fit: [volume_offset, K_D0, K_D, K_L, rp3, rb1, compressibility, rp1_offset, J2, K_q2, battpos_delay, pumped_delay]
+                             # 6-DOF coefficients (auglab.calibration.FIT_PARAMETERS: also K_M, rp2,
+                             # thermal_expansion); volume_offset [m^3], K_* [kg/m...], rp3/rb1/rp1_offset [m],
+                             # J2 [kg m^2] (pitch inertia with added inertia), K_q2 [kg s/rad] (pitch damping),
                              # compressibility [1/dbar]; and the replay's actuator delays battpos_delay,
                              # pumped_delay [s] (auglab.calibration.DELAY_PARAMETERS: the moving mass and the
                              # pump act as their logged values did that long before; the prediction uses them)
@@ -22,7 +23,9 @@ steady_fit: [volume_offset, K_D0, K_D, compressibility]
 mask:                        # the rows fitted (auglab.calibration.row_mask; null keys are ignored)
   yos: [1, 2, 3]             # yo numbers (null: every yo)
   phases: null               # [dive, climb] subset (null: both)
-  min_depth: null            # [m]
+  min_depth: 3.0             # [m]: shallower, the hull (1.5 m, pitched 25 deg) is within a hull length and a
+                             # wave height of the surface - surface and wave forces the model (a submerged
+                             # body in still water) does not carry; null: every depth
   max_depth: null            # [m]
   t_min: null                # [s since the record's first sample]
   t_max: null                # [s]
