@@ -9,7 +9,9 @@ gliders, and writes into ``out_dir``:
   provenance says "calibrated from <files>, <time range>, mask: <mask>"
 * ``coefficients.parquet`` - one row per model and coefficient: start, value, std
 * ``residual_stats.parquet`` - RMS / bias of w [cm/s] and pitch [deg] per yo, for the
-  uncalibrated, 6-DOF and steady models on the fitted and the held-out rows
+  uncalibrated, 6-DOF and steady models on the fitted rows, the held-out rows, and the
+  held-out rows within the mask's depth limits (``held_out_at_depth``: scored like the fitted
+  ones; the held-out replay itself runs through every held-out row)
 * ``flight.parquet`` - the time series: observations, uncalibrated / 6-DOF / steady models
 * ``flights/calibration.parquet``, ``flights/prediction.parquet``,
   ``flights/uncalibrated.parquet`` (and ``flights/steady.parquet``) - the modelled flights
@@ -171,6 +173,11 @@ def run_calibration_task(cfg, out_dir, glider=None) -> dict:
     mask = _mask(c)
     fit_rows, mask_text = row_mask(data, mask)
     val_rows = validation_rows(data, c, fit_rows)
+    # the held-out rows scored like the fitted ones: within the mask's depth limits (the
+    # prediction itself runs through every held-out row)
+    depth_limits = {k: v for k, v in (c.get("mask") or {}).items()
+                    if k in ("min_depth", "max_depth") and v is not None}
+    val_deep = val_rows & row_mask(data, depth_limits)[0] if depth_limits else val_rows.copy()
     weights = Weights(w=float(c["weights"]["w_cm_s"]) / 100.0,
                       pitch=math.radians(float(c["weights"]["pitch_deg"])))
     sv = c["solver"]
@@ -193,10 +200,12 @@ def run_calibration_task(cfg, out_dir, glider=None) -> dict:
     # the held-out dives are replayed continuously from their own logged first state
     pred = replay(res.glider, data, rows=val_rows, rtol=kw["rtol"], atol=kw["atol"])   # its delays
     st = model_flight(steady.glider, data, both, "steady") if steady is not None else None
-    parts = [_stats(uncal, fit_rows, "uncalibrated", "fitted"), _stats(uncal, val_rows, "uncalibrated", "held_out"),
-             _stats(res.residuals, fit_rows, "6dof", "fitted"), _stats(pred, val_rows, "6dof", "held_out")]
+    parts = [_stats(uncal, fit_rows, "uncalibrated", "fitted"), _stats(res.residuals, fit_rows, "6dof", "fitted")]
+    for subset, rows in (("held_out", val_rows), ("held_out_at_depth", val_deep)):
+        parts += [_stats(uncal, rows, "uncalibrated", subset), _stats(pred, rows, "6dof", subset)]
     if st is not None:
-        parts += [_stats(st, fit_rows, "steady", "fitted"), _stats(st, val_rows, "steady", "held_out")]
+        parts += [_stats(st, fit_rows, "steady", "fitted"), _stats(st, val_rows, "steady", "held_out"),
+                  _stats(st, val_deep, "steady", "held_out_at_depth")]
     stats = pd.concat([p for p in parts if len(p)], ignore_index=True)
     stats.to_parquet(out / "residual_stats.parquet", index=False)
 
@@ -224,7 +233,7 @@ def run_calibration_task(cfg, out_dir, glider=None) -> dict:
         "nfev": res.nfev, "converged": res.success,
     }
     for model in ("uncalibrated", "6dof", "steady"):
-        for subset in ("fitted", "held_out"):
+        for subset in ("fitted", "held_out", "held_out_at_depth"):
             summary[f"w_rms_cm_s_{model}_{subset}"] = _rms(stats, model, subset, "w_rms_cm_s")
             if model != "steady":
                 summary[f"pitch_rms_deg_{model}_{subset}"] = _rms(stats, model, subset, "pitch_rms_deg")

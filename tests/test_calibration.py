@@ -310,6 +310,15 @@ def test_calibration_task_writes_the_glider_table_stats_figures_and_recording(am
     assert sorted(coef["model"].unique()) == ["6dof", "steady"] and len(coef) == 5
     stats = pd.read_parquet(out / "residual_stats.parquet")
     assert {"2", "all"} <= set(stats.loc[stats.rows == "held_out", "yo"])
+    # held_out_at_depth: the predicted yo 2 scored on its rows at >= 3 m (the default mask's
+    # min_depth), by hand from the written flight
+    fl = pd.read_parquet(out / "flight.parquet")
+    deep = fl["held_out_rows"].to_numpy() & (fl["depth_obs"] >= 3.0).to_numpy()
+    assert 0 < deep.sum() < fl["held_out_rows"].sum()
+    e = (fl["w_6dof"] - fl["w_obs"]).to_numpy()[deep] * 100
+    assert s["w_rms_cm_s_6dof_held_out_at_depth"] == pytest.approx(np.sqrt(np.mean(e ** 2)), rel=1e-9)
+    ep = (fl["pitch_deg_6dof"] - fl["pitch_deg_obs"]).to_numpy()[deep]
+    assert s["pitch_rms_deg_6dof_held_out_at_depth"] == pytest.approx(np.sqrt(np.mean(ep ** 2)), rel=1e-9)
     assert s["w_rms_cm_s_6dof_held_out"] < s["w_rms_cm_s_uncalibrated_held_out"]
     assert math.isfinite(s["w_rms_cm_s_steady_held_out"])
     assert s["mask"] == "yo 1, depth >= 3 m, 120 s after the surface left out, 30 s before the surface left out"

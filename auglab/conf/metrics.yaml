@@ -544,12 +544,12 @@ sections:
         definition: The least-squares fit met its tolerances (xtol, ftol) within max_nfev.
         applies_to: [calibrate]
       "w_rms_cm_s_{model}_{rows}":
-        values: {model: [uncalibrated, 6dof, steady], rows: [fitted, held_out]}
+        values: {model: [uncalibrated, 6dof, steady], rows: [fitted, held_out, held_out_at_depth]}
         units: cm/s
-        definition: RMS of the vertical-velocity residual w_model - w_observed over the {rows} rows (fitted - the calibration's mask; held_out - the rows predicted), for the {model} glider (uncalibrated - as loaded; 6dof - the 6-DOF fit; steady - the steady-state fit).
+        definition: RMS of the vertical-velocity residual w_model - w_observed over the {rows} rows (fitted - the calibration's mask; held_out - the rows predicted; held_out_at_depth - the rows predicted within the mask's min_depth / max_depth, scored like the fitted ones), for the {model} glider (uncalibrated - as loaded; 6dof - the 6-DOF fit; steady - the steady-state fit).
         applies_to: [calibrate]
       "pitch_rms_deg_{model}_{rows}":
-        values: {model: [uncalibrated, 6dof], rows: [fitted, held_out]}
+        values: {model: [uncalibrated, 6dof], rows: [fitted, held_out, held_out_at_depth]}
         units: deg
         definition: RMS of the pitch residual pitch_model - pitch_observed over the {rows} rows, for the {model} glider (the steady-state model takes the measured pitch as input, so it has none).
         applies_to: [calibrate]
