@@ -422,7 +422,11 @@ def calibrate(glider, data, fit=None, mask=None, *, model: str = "6dof", weights
     fit : coefficient names (``FIT_PARAMETERS``); default ``DEFAULT_FIT`` (6-DOF) or
         ``STEADY_DEFAULT_FIT`` (steady)
     mask : the rows to fit: None (all underwater rows), a boolean array, or a mapping
-        ``{yos: [...], phases: [...], min_depth, max_depth, t_min, t_max}``
+        ``{yos: [...], phases: [...], min_depth, max_depth, t_min, t_max, after_surface,
+        before_surface}`` (``row_mask``).  The task's default leaves out the rows within 3 m of
+        the surface (``min_depth: 3.0``): there a Slocum's nose meets the surface at the top
+        turns, forces the model does not carry, and a fit that includes them can slide to a
+        quasi-static pitch
     model : ``"6dof"`` (replay; residuals of w and pitch) or ``"steady"`` (measured pitch as
         input, gliderflight's method; residuals of w)
     weights : residual scales (``Weights``: 1 cm/s and 1 deg by default)
