@@ -236,7 +236,7 @@ def test_the_pitch_inertia_floor_is_the_hulls_added_inertia(g2):
     assert hull_added_pitch_inertia(g2) == pytest.approx(k_prime * strip, rel=0.01)
     assert ALL_PARAMETERS["J2"].bounds_for(g2)[0] == hull_added_pitch_inertia(g2)
     with pytest.raises(ConfigError) as e:               # a start below the floor is named
-        calibrate(apply(g2, {"J2": 2.0}), auglab.flightdata.synthetic.synthetic_dives(g2, n_yos=1),
+        calibrate(apply(g2, {"J2": 2.0}), synthetic_dives(g2, n_yos=1),
                   fit=["J2"])
     assert e.value.field == "fit" and "J2 = 2 outside [8.75" in str(e.value)
 
