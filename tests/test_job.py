@@ -32,7 +32,9 @@ def task(monkeypatch):
         box["calls"] += 1
         box["glider"] = glider.name
         ctx.check()
-        (ctx.out / "data.parquet").write_bytes(b"rows" * box["calls"])
+        data = ctx.out / "data.parquet"
+        box["found"] = data.read_bytes() if data.exists() else None   # left by the last run?
+        data.write_bytes(b"rows" * box["calls"])
         if box["raise"] is not None:
             raise box["raise"]
         return J.TaskResult(metrics=dict(box["metrics"]), files=["data.parquet"],
@@ -363,3 +365,205 @@ def test_the_mission_task_uses_the_configured_controller(tmp_path):
     # the feedback moves the mass differently from the open-loop trims
     n = min(len(ts_pid), len(ts_ol))
     assert np.abs(ts_pid["rp1"].to_numpy()[:n] - ts_ol["rp1"].to_numpy()[:n]).max() > 1e-4
+
+
+# --------------------------------------------------------------------------- in-process checks
+# (the CLI tests of check_config and of the idle-key warnings run in a subprocess, where the
+# mutation run's coverage cannot see them: these call the functions themselves)
+
+def test_check_config_builds_what_the_task_reads_and_nothing_else():
+    """check_config builds the flown mission and its controller for task=mission, the
+    calibration settings for task=calibrate and mission=replay (flight data, no model run),
+    and checks the glider's physics only when asked."""
+    from auglab.errors import ConfigError
+    from auglab.runner.compose import compose_config
+    saw = compose_config(["mission=sawtooth"])
+    J.check_config(saw)
+    bad_mission = {**saw["mission"], "max_dept": 50.0}          # a typo of max_depth
+    with pytest.raises(ConfigError, match="mission.max_dept"):
+        J.check_config({**saw, "mission": bad_mission})
+    with pytest.raises(ConfigError, match="controller.kind"):
+        J.check_config({**saw, "controller": {"kind": "pid_nonsense"}})
+    bad_calibration = {"fitt": ["K_D"]}                         # a typo of fit
+    J.check_config({**saw, "calibration": bad_calibration})     # a flown mission does not read it
+    # task=calibrate: the calibration settings, not the mission
+    cal = {**saw, "task": "calibrate", "data": ["sample:amadeus"]}
+    J.check_config(cal)
+    J.check_config({**cal, "mission": bad_mission})
+    with pytest.raises(ConfigError, match="calibration.fitt"):
+        J.check_config({**cal, "calibration": bad_calibration})
+    # mission=replay: flight data replayed, read with the calibration settings
+    replay = compose_config(["mission=replay", "data=[sample:amadeus]"])
+    J.check_config(replay)
+    with pytest.raises(ConfigError, match="calibration.fitt"):
+        J.check_config({**replay, "calibration": bad_calibration})
+    # a waypoint mission without a controller section flies its heading controller
+    wp = compose_config(["mission=waypoint"])
+    J.check_config({k: v for k, v in wp.items() if k != "controller"})
+    with pytest.raises(ConfigError, match="controller.kind"):
+        J.check_config({**wp, "controller": {"kind": "open_loop"}})
+    # physics (the sweeper's default leaves it to the jobs): slocum cannot glide steady at
+    # 3 deg (test_ensemble.py: such a member fails in its job)
+    shallow = {**saw, "mission": {**saw["mission"], "glide_angle_deg": 3.0}}
+    J.check_config(shallow)
+    with pytest.raises(ConfigError, match="glide_angle_deg"):
+        J.check_config(shallow, physics=True)
+
+
+ROLLTURN = {"task": "mission", "glider": "slocum", "mission": {"kind": "rollturn", "rp2": 0.02},
+            "rudder": 15.0, "rp2": 0.02, "speed": 0.3, "dt_out": 1.0}
+
+
+def test_idle_keys_name_a_swept_key_the_mission_does_not_read():
+    """conf/mission/spiral.yaml alone interpolates ${rudder}: a roll-turn swept over rudder
+    runs the same job for every value; keys the mission reads, or that are not top-level
+    keys of the config, are not named."""
+    said = J._idle_keys(ROLLTURN, {"rudder": 15.0})
+    assert len(said) == 1 and said[0].startswith(
+        "rudder is swept but the rollturn mission does not read it") and "mission/spiral" in said[0]
+    assert J._idle_keys(ROLLTURN, {"rp2": 0.02, "speed": 0.3}) == []      # rollturn reads both
+    assert J._idle_keys(ROLLTURN, {"dt_out": 1.0}) == []                  # read by no option
+    spiral = {**ROLLTURN, "mission": {"kind": "spiral"}}
+    assert J._idle_keys(spiral, {"rudder": 15.0}) == []
+    # not a top-level key of this config: a dotted override, a key deleted (~rudder=15)
+    assert J._idle_keys(ROLLTURN, {"mission.rudder_deg": 15.0}) == []
+    assert J._idle_keys({k: v for k, v in ROLLTURN.items() if k != "rudder"}, {"rudder": 15.0}) == []
+    # no mission flown: nothing to say
+    assert J._idle_keys({**ROLLTURN, "task": "stability"}, {"rudder": 15.0}) == []
+    assert J._idle_keys({**ROLLTURN, "mission": None}, {"rudder": 15.0}) == []
+
+
+def test_a_job_adds_the_idle_key_warning_to_its_task_warnings(tmp_path, task, monkeypatch):
+    monkeypatch.setitem(J.TASKS, "mission", J.TASKS["fake"])
+    task["warnings"] = ["the spiral ended before its steady part"]
+    row = J.run_job(ROLLTURN, tmp_path / "job", overrides=["rudder=15"])
+    said = json.loads(row["warnings"])
+    assert len(said) == 2 and said[0] == task["warnings"][0]
+    assert said[1].startswith("rudder is swept but the rollturn mission does not read it")
+    assert json.loads(pd.read_parquet(tmp_path / "job" / "summary.parquet").iloc[0]["warnings"]) == said
+
+
+def test_a_resumed_job_keeps_the_files_its_task_reuses(tmp_path, task, monkeypatch):
+    """RESUMABLE[task](name): the files a resumed run of the task keeps for the task to verify
+    (an ensemble's member time series); a run that is not resumed starts from nothing."""
+    monkeypatch.setitem(J.RESUMABLE, "fake", lambda name: name == "data.parquet")
+    d = tmp_path / "job"
+    J.run_job(CFG, d)
+    J.run_job({**CFG, "resume": True, "rudder": 20.0}, d)        # config changed: runs again
+    assert task["calls"] == 2 and task["found"] == b"rows"        # ... on the kept file
+    J.run_job({**CFG, "rudder": 30.0}, d)                          # not resumed: removed first
+    assert task["calls"] == 3 and task["found"] is None
+
+
+def test_the_ensemble_task_hands_the_job_s_run_task_and_checks_to_the_ensemble(tmp_path, task,
+                                                                                 monkeypatch):
+    import auglab.ensemble.run
+    seen = {}
+
+    def ensemble(cfg, glider, ctx, *, run_task, check_config):
+        seen.update(run_task=run_task, check_config=check_config, glider=glider.name)
+        (ctx.out / "members.parquet").write_bytes(b"m")
+        return J.TaskResult(metrics={"members": 3, "members_ok": 3}, files=["members.parquet"],
+                            sim_time_s=90.0)
+    monkeypatch.setattr(auglab.ensemble.run, "ensemble_task", ensemble)
+    row = J.run_job({**CFG, "task": "ensemble"}, tmp_path / "e")
+    assert row["status"] == "ok" and row["members"] == 3 and row["sim_time_s"] == 90.0
+    assert seen == {"run_task": J.run_task, "check_config": J.check_config, "glider": "slocum"}
+    assert "members.parquet" in jobdir.read_manifest(tmp_path / "e")["files"]
+
+
+def _progress(mission, **last):
+    return J.mission_progress(mission)(pd.DataFrame({k: [v] for k, v in last.items()}))
+
+
+def test_mission_progress_on_every_leg_of_a_yoyo_from_the_surface():
+    """Leg 1 dives from start_depth (0) to max_depth (105 m), leg 2 climbs to min_depth (5 m),
+    leg 3 dives from min_depth: the share of a leg is the share of its depth band covered."""
+    saw = {"kind": "sawtooth", "cycles": 3, "duration": None, "min_depth": 5.0,
+           "max_depth": 105.0, "start_depth": 0.0}
+    f, label = _progress(saw, t=100.0, leg=1, z=21.0)               # 21 m of 105 m
+    assert f == pytest.approx(0.2 / 3) and "leg 1 of 3" in label
+    assert _progress(saw, t=200.0, leg=2, z=80.0)[0] == pytest.approx((1 + 0.25) / 3)
+    assert _progress(saw, t=300.0, leg=3, z=30.0)[0] == pytest.approx((2 + 0.25) / 3)
+    assert _progress(saw, t=1.0, leg=1, z=-0.5)[0] == 0.0           # above the start: clipped
+    # a sawtooth run for its duration (cycles null) and a waypoint mission (which yo-yos
+    # between the same depths, legs counted) count time and waypoints, not legs
+    timed = {**saw, "cycles": None, "duration": 1000.0}
+    assert _progress(timed, t=250.0, leg=7, z=50.0)[0] == 0.25
+    wp = {"kind": "waypoint", "waypoints": [[300.0, 400.0]], "start": [0.0, 0.0],
+          "max_duration": None, "min_depth": 5.0, "max_depth": 105.0}
+    assert _progress(wp, t=10.0, leg=3, z=50.0, target_wp=0.0, x=150.0, y=200.0)[0] == 0.5
+
+
+def test_mission_progress_along_each_waypoint_leg():
+    """Three legs of 500 m, 1000 m and 1000 m from the start (0, 0): the share of a leg is the
+    share of its length made good, from the previous waypoint (or the start)."""
+    wp = {"kind": "waypoint", "start": [0.0, 0.0], "max_duration": 40000.0,
+          "waypoints": [[300.0, 400.0], [900.0, 1200.0], [900.0, 200.0]]}
+    at = lambda k, x, y: _progress(wp, t=0.0, target_wp=float(k), x=x, y=y)  # noqa: E731
+    assert at(0, 150.0, 200.0)[0] == pytest.approx(0.5 / 3)      # half way to the first
+    assert at(1, 600.0, 800.0)[0] == pytest.approx(1.5 / 3)      # half way along the second
+    assert at(2, 900.0, 700.0)[0] == pytest.approx(2.5 / 3)      # half way along the third
+    f, label = at(2, 900.0, 200.0)
+    assert f == pytest.approx(1.0) and "2 of 3 waypoints reached" in label
+    f, label = at(3, 900.0, 200.0)                               # all reached
+    assert f == 1.0 and "3 of 3 waypoints reached" in label
+    # a first waypoint at the start (a leg of no length) and a leg under a metre
+    at_start = {**wp, "waypoints": [[0.0, 0.0], [300.0, 400.0]]}
+    assert _progress(at_start, t=0.0, target_wp=0.0, x=0.0, y=0.0)[0] == 0.0
+    short = {**wp, "waypoints": [[0.6, 0.8]]}
+    assert _progress(short, t=0.0, target_wp=0.0, x=0.3, y=0.4)[0] == pytest.approx(0.5)
+
+
+def test_the_mission_task_streams_its_blocks_and_keeps_the_scalar_metrics(tmp_path, monkeypatch,
+                                                                          capsys):
+    """mission_task around a stand-in for run_mission: every block is checked and streamed
+    (also an empty one, and a block with a column of text), into a nested path (an ensemble
+    member's), with a progress line per block; the summary's lists and mappings are not
+    metrics; NetCDF is written for a job's own timeseries.parquet only."""
+    import auglab.missions
+    from auglab.missions.result import MissionResult
+    block = pd.DataFrame({"t": [0.0, 5.0], "z": [0.0, 1.5], "speed": [0.3, 0.3],
+                          "phase": ["dive", "dive"]})
+
+    def run_mission(glider, mission, controller, *, timeseries_sink, **kw):
+        timeseries_sink(block)
+        timeseries_sink(block.iloc[:0])
+        return MissionResult(kind="spiral", spec=None, timeseries=pd.DataFrame(), events=None,
+                             summary={"sim_time_s": 5.0, "depth_max_m": 1.5, "dives": [1, 2],
+                                      "legs": {"1": 5.0}}, warnings=["w"])
+    monkeypatch.setattr(auglab.missions, "run_mission", run_mission)
+    cfg = {"mission": {"kind": "spiral", "duration": 10.0}, "outputs": {"netcdf": True}}
+    ctx = J.JobContext(out=tmp_path, name="m", progress_every_s=0.0,
+                       timeseries="timeseries/member=3/part.parquet", events="events.parquet")
+    result = J.mission_task(cfg, None, ctx)
+    assert result.metrics == {"sim_time_s": 5.0, "depth_max_m": 1.5} and result.sim_time_s == 5.0
+    assert result.files == ["timeseries/member=3/part.parquet", "events.parquet"]
+    assert result.warnings == ["w"] and result.status == "ok"
+    ts = pd.read_parquet(tmp_path / "timeseries" / "member=3" / "part.parquet")
+    assert ts["z"].tolist() == [0.0, 1.5] and ts["phase"].tolist() == ["dive", "dive"]
+    assert len(pd.read_parquet(tmp_path / "events.parquet")) == 0
+    assert not (tmp_path / "timeseries.nc").exists()
+    lines = capsys.readouterr().err.splitlines()              # t = 5 s of 10 s: one line
+    assert len(lines) == 1 and lines[0].startswith("[auglab] m: simulated t = 5 s (50 %, ETA ")
+    # the bounds check reads the numbers of a block with text in it
+    bad = block.assign(z=[0.0, 2e4])
+    with pytest.raises(SimulationError, match="depth 2e\\+04 m"):
+        J._BoundsCheck()(bad)
+
+
+def test_a_mission_job_with_netcdf_output_writes_it_into_its_manifest(tmp_path):
+    """outputs.netcdf: the job's timeseries.nc is written before the manifest, which lists it
+    (auglab.export.write_netcdf; its content is checked in test_netcdf_export.py)."""
+    import xarray as xr
+    from auglab.runner.compose import compose_config
+    over = ["mission=sawtooth", "cycles=1", "mission.max_depth=20", "plot=none", "viz.rerun=false"]
+    row = J.run_job(compose_config([*over, "outputs.netcdf=true"]), tmp_path / "nc")
+    assert row["status"] == "ok", row["message"]
+    assert "netcdf_error" not in row and json.loads(row["warnings"]) == []
+    assert "timeseries.nc" in jobdir.read_manifest(tmp_path / "nc")["files"]
+    n = len(pd.read_parquet(tmp_path / "nc" / "timeseries.parquet"))
+    with xr.open_dataset(tmp_path / "nc" / "timeseries.nc") as ds:
+        assert ds.sizes["N_MEASUREMENTS"] == n
+    row = J.run_job(compose_config(over), tmp_path / "plain")
+    assert row["status"] == "ok" and not (tmp_path / "plain" / "timeseries.nc").exists()
