@@ -211,6 +211,30 @@ def test_a_spiral_the_continuation_cannot_reach_is_refused_not_returned(kw):
     assert np.abs(dx[L.V]).max() < 1e-9 and np.abs(dx[L.OMEGA]).max() < 1e-9
 
 
+def test_a_solve_hybr_cannot_refine_further_is_judged_by_its_residual(monkeypatch):
+    """A tolerance below round-off (tol = 1e-15): scipy's hybr stops with "no further
+    improvement in the approximate solution is possible" and reports no success, at a
+    residual of round-off.  The continuation judges a step by its residual (refused only
+    above 1e-9), so the spiral is returned, and it is an equilibrium of the rhs."""
+    import scipy.optimize
+    from auglab.equilibria import spiral_state
+    root, reported = scipy.optimize.root, []
+
+    def spy(*args, **kw):
+        sol = root(*args, **kw)
+        reported.append(sol.success)
+        return sol
+    monkeypatch.setattr(scipy.optimize, "root", spy)
+    g = auglab.load_glider("slocum")
+    sp = steady_spiral(g, -25.0, 0.3, rudder_deg=15.0, tol=1e-15)
+    assert reported and not all(reported)            # the case: hybr said it did not succeed
+    dx = np.empty(L.NX)
+    rhs(0.0, spiral_state(g, sp), np.zeros(L.NU), pack(g), dx, np.empty((9, 10)))
+    assert np.abs(dx[L.V]).max() < 1e-9 and np.abs(dx[L.OMEGA]).max() < 1e-9
+    assert sp.radius == pytest.approx(steady_spiral(g, -25.0, 0.3, rudder_deg=15.0).radius,
+                                      rel=1e-9)
+
+
 def test_spiral_state_is_steady_at_the_given_position_and_heading():
     from auglab.equilibria import spiral_state
     from auglab.model.frames import euler_from_rotation, rotation_from_quaternion
