@@ -33,10 +33,10 @@ from auglab.controllers import guidance as G
 from auglab.model import layout as L
 from auglab.model._jit import njit
 from auglab.model.dynamics import rhs
-from auglab.solver.dopri5 import (MAX_FACTOR, MIN_FACTOR, SAFETY, STATUS_BUFFER_FULL,
-                                  STATUS_DIVERGED, STATUS_DONE, STATUS_EVENT, STATUS_MAX_STEPS,
-                                  STATUS_STEP_TOO_SMALL, _dense, _event_value, _initial_step,
-                                  _norm_count, crossing, dopri_step)
+from auglab.solver.dopri5 import (STATUS_BUFFER_FULL, STATUS_DIVERGED, STATUS_DONE, STATUS_EVENT,
+                                  STATUS_MAX_STEPS, STATUS_STEP_TOO_SMALL, _dense, _event_value,
+                                  _initial_step, _norm_count, crossing, dopri_step, next_step,
+                                  retry_step, step_rejected, trial_step)
 
 #: the loop stopped at a sample Python must take (a PYTHON controller, raw inputs)
 STATUS_SAMPLE = 3
@@ -209,27 +209,15 @@ def fly(x, t, t_stop, u, p, rtol, atol, h, hmax, dt_out, out, n_out, next_k,
         t_lim = min(t_stop, A.next_switch(act, t))
         if capped:
             t_lim = min(t_lim, ctl[laws.C_NEXT])
-        hs = min(h, hmax)
-        to_end = hs >= t_lim - t
-        if to_end:
-            hs = t_lim - t
-        if dt_out > 0.0 and cap - n_out < int(hs / dt_out) + 2:
-            if n_out == 0:
-                hs = dt_out * (cap - 2)
-                to_end = False
-            else:
-                return STATUS_BUFFER_FULL, t, n_out, next_k, h, -1, n_log
-        if hs < 1e-12 * max(1.0, abs(t)) and not to_end:
-            return STATUS_STEP_TOO_SMALL, t, n_out, next_k, h, -1, n_log
+        hs, to_end, status = trial_step(h, hmax, t, t_lim, dt_out, cap, n_out)
+        if status != STATUS_DONE:
+            return status, t, n_out, next_k, h, -1, n_log
         err, finite = dopri_step(x, t, hs, u, p, K, x_new, tmp, work, rtol, atol, nn)
-        if not finite or not math.isfinite(err):
-            if hs > 1e-9:
-                h = hs * 0.1
-                cnt[K_REJECTED] += 1
-                continue
-            return STATUS_DIVERGED, t, n_out, next_k, hs, -1, n_log
-        if err > 1.0:
-            h = hs * max(MIN_FACTOR, SAFETY * err ** -0.2)
+        if step_rejected(err, finite):
+            h_retry = retry_step(hs, err, finite)
+            if h_retry == 0.0:
+                return STATUS_DIVERGED, t, n_out, next_k, hs, -1, n_log
+            h = h_retry
             cnt[K_REJECTED] += 1
             continue
         steps += 1
@@ -310,9 +298,7 @@ def fly(x, t, t_stop, u, p, rtol, atol, h, hmax, dt_out, out, n_out, next_k,
         if switched:
             A.inputs(act, t, u)
             rhs(t, x, u, p, K[0], work)
-        fac = MAX_FACTOR if err == 0.0 else min(MAX_FACTOR, SAFETY * err ** -0.2)
-        h_next = hs * fac
-        h = max(h, h_next) if to_end else h_next
+        h = next_step(h, hs, err, to_end)
     return STATUS_DONE, t, n_out, next_k, h, -1, n_log
 
 

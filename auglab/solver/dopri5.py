@@ -161,6 +161,53 @@ def dopri_step(x, t, hs, u, p, K, x_new, tmp, work, rtol, atol, nn):
 
 
 @njit
+def trial_step(h, hmax, t, t_lim, dt_out, cap, n_out):
+    """The step to try from t towards t_lim: h, at most hmax, shortened to end on t_lim
+    (``to_end``) and to the rows the output buffer (``cap`` rows, ``n_out`` written) can take.
+    Returns (hs, to_end, status): STATUS_DONE to try it, STATUS_BUFFER_FULL when the buffer
+    must be emptied first, STATUS_STEP_TOO_SMALL when hs is round-off of t."""
+    hs = min(h, hmax)
+    to_end = hs >= t_lim - t
+    if to_end:
+        hs = t_lim - t
+    if dt_out > 0.0 and cap - n_out < int(hs / dt_out) + 2:
+        if n_out == 0:
+            hs = dt_out * (cap - 2)
+            to_end = False
+        else:
+            return hs, to_end, STATUS_BUFFER_FULL
+    if hs < 1e-12 * max(1.0, abs(t)) and not to_end:
+        return hs, to_end, STATUS_STEP_TOO_SMALL
+    return hs, to_end, STATUS_DONE
+
+
+@njit
+def step_rejected(err, finite):
+    """Is a step with error norm ``err`` (``finite``: its stages were finite) rejected?"""
+    return not finite or not math.isfinite(err) or err > 1.0
+
+
+@njit
+def retry_step(hs, err, finite):
+    """The step to retry after rejecting one of size hs (Hairer, Norsett & Wanner 1993, II.4):
+    a tenth after a non-finite step (0.0 when hs is already below 1e-9 s: the state has
+    diverged), else the error-controlled shrink, by at most MIN_FACTOR."""
+    if not finite or not math.isfinite(err):
+        return hs * 0.1 if hs > 1e-9 else 0.0
+    return hs * max(MIN_FACTOR, SAFETY * err ** -0.2)
+
+
+@njit
+def next_step(h, hs, err, to_end):
+    """The step after an accepted one of size hs with error norm err, grown by at most
+    MAX_FACTOR; after a step shortened to end on the limit (``to_end``) the larger of that
+    and the step h it was shortened from."""
+    fac = MAX_FACTOR if err == 0.0 else min(MAX_FACTOR, SAFETY * err ** -0.2)
+    h_next = hs * fac
+    return max(h, h_next) if to_end else h_next
+
+
+@njit
 def crossing(ev_coef, ev_level, ev_dir, ev_old, x, x_new, K, hs, tmp):
     """The first linear event crossed on the step from x (values ``ev_old``) to x_new:
     (index, s) with s in (0, 1] the step fraction of the crossing, located by bisection on
@@ -227,33 +274,21 @@ def integrate(x, t0, t1, u, p, rtol, atol, h, hmax, dt_out, out, n_out, next_k,
     for k in range(n_ev):
         ev_old[k] = _event_value(ev_coef, ev_level, k, x)
     steps = 0
-    rejected = 0
+    n_rejected = 0
     while t < t1:
         if steps >= max_steps:
-            return STATUS_MAX_STEPS, t, n_out, next_k, h, -1, steps, rejected
-        hs = min(h, hmax)
-        to_end = hs >= t1 - t
-        if to_end:
-            hs = t1 - t
-        if dt_out > 0.0 and cap - n_out < int(hs / dt_out) + 2:
-            if n_out == 0:
-                hs = dt_out * (cap - 2)
-                to_end = False
-            else:
-                return STATUS_BUFFER_FULL, t, n_out, next_k, h, -1, steps, rejected
-        if hs < 1e-12 * max(1.0, abs(t)) and not to_end:
-            return STATUS_STEP_TOO_SMALL, t, n_out, next_k, h, -1, steps, rejected
+            return STATUS_MAX_STEPS, t, n_out, next_k, h, -1, steps, n_rejected
+        hs, to_end, status = trial_step(h, hmax, t, t1, dt_out, cap, n_out)
+        if status != STATUS_DONE:
+            return status, t, n_out, next_k, h, -1, steps, n_rejected
         # --- one Dormand-Prince step ---------------------------------------
         err, finite = dopri_step(x, t, hs, u, p, K, x_new, tmp, work, rtol, atol, nn)
-        if not finite or not math.isfinite(err):
-            if hs > 1e-9:
-                h = hs * 0.1
-                rejected += 1
-                continue
-            return STATUS_DIVERGED, t, n_out, next_k, hs, -1, steps, rejected
-        if err > 1.0:
-            h = hs * max(MIN_FACTOR, SAFETY * err ** -0.2)
-            rejected += 1
+        if step_rejected(err, finite):
+            h_retry = retry_step(hs, err, finite)
+            if h_retry == 0.0:
+                return STATUS_DIVERGED, t, n_out, next_k, hs, -1, steps, n_rejected
+            h = h_retry
+            n_rejected += 1
             continue
         steps += 1
         t_new = t1 if to_end else t + hs
@@ -276,14 +311,12 @@ def integrate(x, t0, t1, u, p, rtol, atol, h, hmax, dt_out, out, n_out, next_k,
             _dense(x, K, hs, s_hit, tmp)
             for j in range(n):
                 x[j] = tmp[j]
-            return STATUS_EVENT, t_end, n_out, next_k, h, hit, steps, rejected
+            return STATUS_EVENT, t_end, n_out, next_k, h, hit, steps, n_rejected
         for j in range(n):
             x[j] = x_new[j]
             K[0, j] = K[6, j]
         for k in range(n_ev):
             ev_old[k] = _event_value(ev_coef, ev_level, k, x)
         t = t_new
-        fac = MAX_FACTOR if err == 0.0 else min(MAX_FACTOR, SAFETY * err ** -0.2)
-        h_next = hs * fac
-        h = max(h, h_next) if to_end else h_next
-    return STATUS_DONE, t, n_out, next_k, h, -1, steps, rejected
+        h = next_step(h, hs, err, to_end)
+    return STATUS_DONE, t, n_out, next_k, h, -1, steps, n_rejected
