@@ -61,6 +61,7 @@ from typing import Mapping, Protocol, runtime_checkable
 import numpy as np
 
 from auglab.errors import ConfigError
+from auglab.model import layout as L
 
 #: (target field, rate field) of each actuator channel (rate None: target only)
 CHANNELS = (("rp1", "wp1"), ("rp2", "wp2"), ("mb", "mb_dot"), ("rudder_deg", None),
@@ -157,11 +158,12 @@ def measure(t: float, x: np.ndarray, heading_ref: float | None = None) -> Measur
     Euler angles (ZYX) from the model's own frame functions (``auglab.model.frames``).
     """
     from auglab.model.frames import euler_from_rotation, rotation_from_quaternion
-    phi, theta, psi = euler_from_rotation(
-        rotation_from_quaternion(float(x[0]), float(x[1]), float(x[2]), float(x[3])))
-    speed = math.sqrt(x[10] * x[10] + x[11] * x[11] + x[12] * x[12])
-    return Measurement(t=float(t), depth=float(x[6]), pitch=theta, roll=phi, heading=psi,
-                       speed=speed, x=float(x[4]), y=float(x[5]),
+    q0, q1, q2, q3 = (float(c) for c in x[L.Q])
+    phi, theta, psi = euler_from_rotation(rotation_from_quaternion(q0, q1, q2, q3))
+    v1, v2, v3 = x[L.V]
+    speed = math.sqrt(v1 * v1 + v2 * v2 + v3 * v3)
+    return Measurement(t=float(t), depth=float(x[L.IZ]), pitch=theta, roll=phi, heading=psi,
+                       speed=speed, x=float(x[L.IB]), y=float(x[L.IB + 1]),
                        state=np.array(x, dtype=float), heading_ref=heading_ref)
 
 

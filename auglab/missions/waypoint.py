@@ -43,6 +43,7 @@ from auglab.events import EventKind, Stop
 from auglab.missions.metrics import cross_track
 from auglab.missions.specs import Yoyo, check_flag, num, points
 from auglab.missions.yoyo import fly_legs, leg_trims
+from auglab.model import layout as L
 
 KIND = "waypoint"
 
@@ -118,7 +119,7 @@ class Route:
         wx, wy = self.wps[k]
         x = flight.x
         row = {"waypoint": k, "x_m": wx, "y_m": wy, "t_arrival_s": flight.t,
-               "distance_at_arrival_m": float(gd[G.G_DIST]), "depth_m": float(x[6])}
+               "distance_at_arrival_m": float(gd[G.G_DIST]), "depth_m": float(x[L.IZ])}
         if self.navigates:        # arrival judged on the glider's estimate; truth reported
             row["nav_distance_at_arrival_m"] = row["distance_at_arrival_m"]
             row["distance_at_arrival_m"] = math.hypot(wx - x[4], wy - x[5])

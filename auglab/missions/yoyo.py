@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 
 from auglab.events import EventKind
 from auglab.events import LinearEvent
+from auglab.model import layout as L
 
 
 def yoyo_events(spec):
@@ -59,7 +60,7 @@ def fly_legs(flight, spec, trim_for, *, t_stop: float, max_legs: int | None = No
         if ev is None and alt is None:
             return Legs(f"leg {leg} unfinished at t = {flight.t:.0f} s", timed_out=True,
                         legs=leg, trims=trims)
-        z = float(flight.x[6])
+        z = float(flight.x[L.IZ])
         nxt = trim_for(not diving, z, spec.min_depth if diving else spec.max_depth)
         where = alt if alt is not None else (
             f"{'max' if diving else 'min'}_depth {spec.max_depth if diving else spec.min_depth:g} m")

@@ -66,6 +66,7 @@ NX_TRANSLATING = 33  # components used by a glider with a translating moving mas
 # integer offsets (numba-friendly)
 IQ, IB, IOM, IV = 0, 4, 7, 10
 IRP, IRPD, IRB, IRBD, IRW, IRWD = 13, 16, 19, 22, 25, 28
+IZ = IB + 2  # depth z [m] (down), the third position component
 
 STATE_NAMES = (
     "q0", "q1", "q2", "q3",
