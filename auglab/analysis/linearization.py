@@ -132,7 +132,7 @@ class ReducedModel:
             if name in att:
                 att[name] = val
         phi, theta = att["phi"], att["theta"]
-        w1, w2, w3 = x[7], x[8], x[9]
+        w1, w2, w3 = x[L.OMEGA]
         # ZYX attitude kinematics (Fossen 2011, eq. 2.29), the Euler-angle form of q' = q (x) Omega / 2
         sf, cf, ct = math.sin(phi), math.cos(phi), math.cos(theta)
         out = np.empty(len(self.states))
@@ -175,7 +175,7 @@ class ReducedModel:
 
 def _euler(x):
     from auglab.model.frames import euler_from_rotation, rotation_from_quaternion
-    return euler_from_rotation(rotation_from_quaternion(x[0], x[1], x[2], x[3]))
+    return euler_from_rotation(rotation_from_quaternion(*x[L.Q]))
 
 
 def jacobian(f, x0, h) -> np.ndarray:

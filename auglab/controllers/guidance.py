@@ -20,6 +20,7 @@ import numpy as np
 
 from auglab.model._jit import njit
 from auglab.model.frames import matvec, rotation_from_quaternion
+from auglab.model import layout as L
 
 G_ON, G_K, G_N, G_RADIUS, G_NAV, G_CORRECT, G_UH = range(7)
 G_FIXX, G_FIXY, G_FIXT, G_DISPX, G_DISPY, G_TLAST, G_VLX, G_VLY, G_DACX, G_DACY = range(7, 17)
@@ -44,7 +45,7 @@ def new_state(waypoints=(), arrival_radius: float = 0.0, *, navigate: bool = Fal
     g[G_HREF] = math.nan
     g[G_WP:] = wps.ravel()
     if x0 is not None:
-        g[G_FIXX], g[G_FIXY] = x0[4], x0[5]
+        g[G_FIXX], g[G_FIXY] = x0[L.IB], x0[L.IB + 1]
         g[G_FIXT] = t0
         g[G_TLAST] = t0
         g[G_VLX], g[G_VLY] = horizontal_velocity(np.asarray(x0, dtype=float))
@@ -54,8 +55,8 @@ def new_state(waypoints=(), arrival_radius: float = 0.0, *, navigate: bool = Fal
 @njit
 def horizontal_velocity(x):
     """The horizontal velocity through the water (R v)_x, (R v)_y [m/s] of state x."""
-    R = rotation_from_quaternion(x[0], x[1], x[2], x[3])
-    v = matvec(R, (x[10], x[11], x[12]))
+    R = rotation_from_quaternion(x[L.IQ], x[L.IQ + 1], x[L.IQ + 2], x[L.IQ + 3])
+    v = matvec(R, (x[L.IV], x[L.IV + 1], x[L.IV + 2]))
     return v[0], v[1]
 
 
@@ -78,7 +79,7 @@ def position(g, x):
     navigate by dead reckoning; else the fix + the through-water displacement (+ the current
     estimate x the time since the fix when it corrects)."""
     if g[G_NAV] == 0.0:
-        return x[4], x[5]
+        return x[L.IB], x[L.IB + 1]
     dt = g[G_TLAST] - g[G_FIXT]
     return (g[G_FIXX] + g[G_DISPX] + g[G_DACX] * dt, g[G_FIXY] + g[G_DISPY] + g[G_DACY] * dt)
 

@@ -89,7 +89,7 @@ def wrap(a):
 @njit
 def euler(x):
     """(roll, pitch, heading) [rad] of state x: the ZYX Euler angles of its quaternion."""
-    R = rotation_from_quaternion(x[0], x[1], x[2], x[3])
+    R = rotation_from_quaternion(x[L.IQ], x[L.IQ + 1], x[L.IQ + 2], x[L.IQ + 3])
     return euler_from_rotation(R)
 
 
