@@ -142,6 +142,15 @@ def main(argv=None):
             pc = [rms(ep[scored]), rms(ep[scored & near]), rms(ep[scored & ~near])] if has_pitch else [None] * 3
             fmt = " | ".join(f"{c:.2f}" if c is not None else "(given)" for c in cells + pc)
             print(f"| {name} | {fmt} |")
+    e6 = (pred["pitch_deg"] - pred["pitch_deg_obs"]).to_numpy()
+    t, ph, z = data["t"].to_numpy(), data["phase"].to_numpy(), data["depth"].to_numpy()
+    turns = [i for i in np.flatnonzero((ph[1:] != ph[:-1]) & (ph[1:] != "surface") & (ph[:-1] != "surface"))
+             if held[i]]
+    print("\n| held-out inflection | depth [m] | 6-DOF pitch RMS [deg] within 60 s | within 10 s |")
+    print("|---|---|---|---|")
+    for i in turns:
+        w60, w10 = held & (np.abs(t - t[i]) <= 60), held & (np.abs(t - t[i]) <= 10)
+        print(f"| {ph[i]} -> {ph[i + 1]} at t = {t[i]:.0f} s | {z[i]:.1f} | {rms(e6[w60]):.2f} | {rms(e6[w10]):.2f} |")
     deep = held & (data["depth"] > 3).to_numpy()
     c_obs = pitch_per_pump(data, data["pitch"].to_numpy(), deep)
     c_mod = pitch_per_pump(data, np.radians(pred["pitch_deg"].to_numpy()), deep)
