@@ -161,6 +161,9 @@ def test_waypoint_in_cross_current_with_and_without_correction(glider):
     np.testing.assert_allclose(sp[["dac_x_m_s", "dac_y_m_s"]].to_numpy(),
                                np.tile(c, (len(sp), 1)), atol=1e-4)
     assert (plain.events.kind == "surfacing").sum() == len(sp)
+    # a fix is taken where the glider comes up: at the upper inflections (min_depth 5 m)
+    z_fix = np.interp(sp["t_s"], plain.timeseries.t, plain.timeseries.z)
+    np.testing.assert_allclose(z_fix, 5.0, atol=0.05)
     assert plain.summary["surfacing_offset_mean_m"] == pytest.approx(
         float(np.mean(np.hypot(*expected.T))), rel=2e-3)
     # without correction the glider believes it arrived while the current carried it away
@@ -200,6 +203,43 @@ def test_hitting_a_flat_seabed_ends_the_mission_results_kept(glider):
     assert ts.z.iloc[-1] == pytest.approx(40.0, abs=vz * 1.0 + 1e-6)   # dt_out 1 s before the hit
     assert ev.t.iloc[-1] == pytest.approx(40.0 / vz, rel=0.05)
     assert r.summary["energy_total_J"] > 0 and len(r.tables["legs"]) == 1
+
+
+def test_leg_trims_without_surroundings_are_the_specs_trims(glider):
+    """Still water (no surroundings, or surroundings without a displaced-mass table): every
+    dive flies the spec's dive trim and every climb its climb trim, whatever the depths."""
+    from auglab.missions import spec_from_mapping
+    from auglab.missions.surroundings import mission_surroundings
+    from auglab.missions.yoyo import leg_trims
+    spec = spec_from_mapping({"kind": "sawtooth", "min_depth": 5.0, "max_depth": 100.0}, glider)
+    trims = spec.check(glider)
+    still = mission_surroundings(None, glider, spec, None)
+    assert still is None or still.table is None
+    for water in (None, still):
+        trim_for = leg_trims(glider, spec, water, trims)
+        assert trim_for(True, 0.0, 100.0) is trims[0] and trim_for(True, 5.0, 100.0) is trims[0]
+        assert trim_for(False, 100.0, 5.0) is trims[1]
+
+
+def test_the_altimeter_turns_every_dive_and_never_a_climb(glider):
+    """A 60 m flat seabed with a 10 m altimeter under a 100 m sawtooth of four legs: both
+    dives (legs 1 and 3) turn 10 m above the bottom, at 50 m (to within the 1 s of travel the
+    event's sampling allows), and the climbs run up to min_depth; no leg comes near the seabed
+    (the glide's overshoot past the turn is a fraction of the 10 m)."""
+    env = {"name": "shelf", "seabed": {"kind": "flat", "depth": 60.0, "altimeter_altitude": 10.0}}
+    r = run_mission(glider, {"kind": "sawtooth", "cycles": 4, "min_depth": 5.0, "max_depth": 100.0},
+                    environment=env)
+    assert r.summary["end_reason"] == "4 legs completed"
+    ev, ts = r.events, r.timeseries
+    t_alt = ev.loc[ev.kind == "altimeter", "t"].to_numpy()
+    assert len(t_alt) == 2
+    vz = 0.3 * math.sin(math.radians(25.0))
+    for t in t_alt:
+        assert _at(ts, t, "z") == pytest.approx(50.0, abs=vz + 1e-3)
+    legs = r.tables["legs"]
+    assert len(legs) == 4 and ts.z.max() < 55.0     # the turn's overshoot: well clear of the bottom
+    infl = ev.loc[ev.kind == "inflection", "detail"].tolist()
+    assert ["altimeter" in d for d in infl] == [True, False, True, False], infl
 
 
 def test_leaving_the_current_grid_ends_the_mission_results_kept(glider):

@@ -51,6 +51,7 @@ MODULES: dict[str, tuple[str, list[str], bool]] = {
                                          "test_a_job_below_any_ocean_floor_is_diverged_by_the_depth_bound")),
                                      "tests/test_ensemble.py::test_mission_progress_counts_time_legs_and_waypoints"],
             False),
+    "yoyo": ("auglab/missions/yoyo.py", ["tests/test_missions.py", "tests/test_missions_ocean.py"], False),
     "equilibria": ("auglab/equilibria.py", ["tests/test_equilibria_edges.py",
                                             "tests/test_core_equilibria.py",
                                             "tests/test_model_general.py::test_steady_motion_without_a_turn_is_the_closed_form_glide",

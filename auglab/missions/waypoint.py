@@ -140,7 +140,7 @@ class Route:
         gd = self.gd
         t, x = flight.t, flight.x
         G.navigate(gd, t, np.ascontiguousarray(x))
-        fix = np.array(x[4:6], dtype=float)
+        fix = np.array(x[L.IB:L.IB + 2], dtype=float)
         planned = np.array(G.position(gd, x))
         dr = np.array([gd[G.G_FIXX] + gd[G.G_DISPX], gd[G.G_FIXY] + gd[G.G_DISPY]])
         T = t - gd[G.G_FIXT]
