@@ -54,6 +54,7 @@ from auglab.errors import ConfigError, SimulationError
 from auglab.glider import MAX_SENSOR_DELAY_S
 from auglab.model import layout as L
 from auglab.steady_flight import angle_of_attack, ballast_mass
+from auglab.validation import number
 
 #: quantities with a modelled and an observed column (``<q>`` and ``<q>_obs``)
 COMPARED = ("depth", "pitch_deg", "roll_deg", "heading_deg", "w")
@@ -75,20 +76,14 @@ class ActuatorDelays:
 
     def __post_init__(self):
         for name in ("battpos", "pumped"):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) \
-                    or abs(v) > MAX_DELAY_S:
-                raise ConfigError(f"delays.{name}", v, f"a delay in seconds within +/-{MAX_DELAY_S:g}")
+            number(getattr(self, name), f"delays.{name}", lo=-MAX_SENSOR_DELAY_S,
+                   hi=MAX_SENSOR_DELAY_S, unit="s")
 
     @classmethod
     def of(cls, glider) -> "ActuatorDelays":
         """The delays of a glider file (``sensors.battpos_delay_s``, ``pumped_delay_s``)."""
         sr = glider.sensor_relations
         return cls(battpos=sr.battpos_delay_s, pumped=sr.pumped_delay_s)
-
-
-#: the largest actuator delay accepted [s] (a few engineering cycles)
-MAX_DELAY_S = MAX_SENSOR_DELAY_S
 
 
 def delayed(t: np.ndarray, x: np.ndarray, delay: float) -> np.ndarray:

@@ -298,8 +298,10 @@ class SweepRecord:
             self._by_num[num].update({k: row[k] for k in ("status", "message", "job_dir")
                                       if k in row})
 
-    def write(self) -> None:
+    def write(self, interrupted: str | None = None) -> None:
+        """Write the record (``interrupted``: the signal that stopped the batch, if one did)."""
         from auglab.runner.sweep import write_sweep_record
+        self.record["interrupted"] = interrupted
         _write(write_sweep_record, self.sweep_dir, self.record)
 
 
@@ -331,8 +333,7 @@ def launch(hydra_context, config, task_function, job_overrides: Sequence[Sequenc
     with Interrupts(stop_file) as intr:
         rets = run_jobs(hydra_context, config, task_function, jobs, workers, stop_file=stop_file,
                         started=started, on_done=on_done, stopping=lambda: intr.signal is not None)
-        record.record["interrupted"] = intr.signal
-        record.write()
+        record.write(interrupted=intr.signal)
     out = []
     for (_idx, o), r in zip(jobs, rets):
         if r is None:
